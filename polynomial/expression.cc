@@ -188,8 +188,12 @@ struct Value {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::vector<std::string>& names, const ExpressionLimits& limits)
-      : text_(text), names_(names), limits_(limits), n_(static_cast<int>(names.size())) {}
+  Parser(std::string_view text, const std::vector<std::string>& names, const ExpressionLimits& limits,
+         std::uint64_t work_spent)
+      : text_(text), names_(names), limits_(limits), n_(static_cast<int>(names.size())), work_before_(work_spent),
+        work_(work_spent) {}
+
+  std::uint64_t work_spent() const { return work_; }
 
   StatusOr<MultiPolynomial> Run() {
     if (text_.size() > limits_.max_length) {
@@ -316,7 +320,10 @@ class Parser {
   Status Charge(std::uint64_t work, std::size_t offset, const std::string& what) {
     if (work > limits_.max_work || work_ + work > limits_.max_work) {
       return LimitExceeded(what + AtOffset(offset) + " is too costly to expand: it would exceed the work limit of " +
-                           std::to_string(limits_.max_work) + " units");
+                           std::to_string(limits_.max_work) + " units" +
+                           (work_before_ > 0 ? " shared with earlier expressions (" + std::to_string(work_before_) +
+                                                   " spent before this one)"
+                                             : std::string()));
     }
     work_ += work;
     return Status::Ok();
@@ -566,14 +573,18 @@ class Parser {
   std::unordered_map<std::string_view, int> index_;
   Token cur_, prev_;
   int depth_ = 0;
-  std::uint64_t work_ = 0;
+  const std::uint64_t work_before_;
+  std::uint64_t work_;
 };
 
 }  // namespace
 
 StatusOr<MultiPolynomial> ParseExpression(std::string_view text, const std::vector<std::string>& names,
-                                          const ExpressionLimits& limits) {
-  return Parser(text, names, limits).Run();
+                                          const ExpressionLimits& limits, std::uint64_t* work_spent) {
+  Parser parser(text, names, limits, work_spent != nullptr ? *work_spent : 0);
+  StatusOr<MultiPolynomial> out = parser.Run();
+  if (work_spent != nullptr) *work_spent = parser.work_spent();
+  return out;
 }
 
 }  // namespace dob

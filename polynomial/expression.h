@@ -92,7 +92,11 @@ struct ExpressionLimits {
 // limits.max_work units of arithmetic and about max_terms·(max_coefficient_bits/8 +
 // 4·names.size() + 100) bytes per live intermediate result (measured peak for a hostile
 // 10,000-character text at the defaults: under 40 MB).
+//
+// `work_spent` (optional, in/out) shares limits.max_work among several expressions, e.g. all
+// those of one request: the parse starts with *work_spent units already used, fails when the
+// total would pass the limit, and adds what it used (also when it fails).
 StatusOr<MultiPolynomial> ParseExpression(std::string_view text, const std::vector<std::string>& names,
-                                          const ExpressionLimits& limits = {});
+                                          const ExpressionLimits& limits = {}, std::uint64_t* work_spent = nullptr);
 
 }  // namespace dob

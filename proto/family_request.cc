@@ -175,6 +175,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
 
   // Wire index i is the coefficient of s^(degree − i).
   std::vector<MultiPolynomial> descending;
+  std::uint64_t work = 0;  // the expressions share one ExpressionLimits::max_work
   for (int i = 0; i <= degree; ++i) {
     const JsonNode& c = coefficients->items[static_cast<std::size_t>(i)];
     const std::string pointer = "/coefficients/" + std::to_string(i);
@@ -185,7 +186,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
         break;
       }
       case JsonNode::Kind::kString: {
-        StatusOr<MultiPolynomial> p = ParseExpression(c.text, names, expression);
+        StatusOr<MultiPolynomial> p = ParseExpression(c.text, names, expression, &work);
         if (!p.ok()) return Status(p.status().code(), p.status().message(), pointer);
         descending.push_back(Embed(*p, problem.free.has_value(), num_variables));
         break;

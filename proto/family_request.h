@@ -28,7 +28,9 @@
 // interval, "/free/name" for a name clash). Size limits are checked before the work they bound:
 // the number of coefficients (max_degree + 1) and of parameters (max_parameters) before any
 // expression is parsed; each expression within ExpressionLimits (its text within
-// limits.number.max_length characters, its numbers within limits.number). Never throws.
+// limits.number.max_length characters, its numbers within limits.number), and all of them
+// together within one ExpressionLimits::max_work (about 0.3 s of expansion per request at the
+// default), so many costly expressions cannot add up outside the analysis deadline. Never throws.
 // Cost: linear in the body plus the expansion of the expressions (bounded by ExpressionLimits).
 #pragma once
 

@@ -263,6 +263,19 @@ TEST(ParseExpressionTest, ExcessiveWorkAcrossTheWholeExpression) {
   EXPECT_LT(seconds, 5.0);  // about 0.3 s in a Release build
 }
 
+TEST(ParseExpressionTest, WorkBudgetSharedAcrossCalls) {
+  ExpressionLimits tight;
+  tight.max_work = 60;
+  std::uint64_t spent = 0;
+  EXPECT_TRUE(ParseExpression("(q1+q2+q3)^3", kQ, tight, &spent).ok());
+  EXPECT_EQ(spent, 46u);  // the power's 16 + 28 and the sum's 2 (q1+q2+q3: two one-term additions)
+  StatusOr<MultiPolynomial> second = ParseExpression("(q1+q2+q3)^3", kQ, tight, &spent);
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.status().code(), StatusCode::kLimitExceeded);
+  EXPECT_NE(second.status().message().find("(46 spent before this one)"), std::string::npos) << second.status().message();
+  EXPECT_TRUE(ParseExpression("q1 + q2", kQ, tight, &spent).ok());  // a few cheap units still fit
+}
+
 TEST(ParseExpressionTest, ExcessiveDepth) {
   std::string deep = std::string(10000, '(') + "q1" + std::string(10000, ')');
   // With the default limits the length check fires first; with a longer length limit, the depth.

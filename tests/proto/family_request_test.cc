@@ -208,5 +208,21 @@ TEST(FamilyRequestTest, LimitsAreCheckedEarly) {
   EXPECT_EQ(power.field(), "/coefficients/1");
 }
 
+// The expressions of one request share one work budget (ExpressionLimits::max_work), so forty
+// costly coefficients cannot add up to seconds of expansion before the deadline starts.
+// (q1+q2+q3)^3 costs 46 units (polynomial/expression_test.cc): one fits in 60, two do not.
+TEST(FamilyRequestTest, ExpressionsShareOneWorkBudget) {
+  FamilyDecodeLimits tight;
+  tight.expression.max_work = 60;
+  const std::string params = R"("parameters": {"q1": [0, 1], "q2": [0, 1], "q3": [0, 1]})";
+  EXPECT_TRUE(DecodeFamilyRequest(R"({"coefficients": [1, "(q1+q2+q3)^3", 1], )" + params + "}", tight).ok());
+  Status shared = MustFail(R"({"coefficients": [1, "(q1+q2+q3)^3", "(q1+q2+q3)^3"], )" + params + "}", tight);
+  EXPECT_EQ(shared.code(), StatusCode::kLimitExceeded);
+  EXPECT_EQ(shared.field(), "/coefficients/2");
+  EXPECT_NE(shared.message().find("work limit of 60 units shared with earlier expressions (46 spent before this one)"),
+            std::string::npos)
+      << shared.message();
+}
+
 }  // namespace
 }  // namespace dob

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <nlohmann/json.hpp>
 
 #include "proto/response.h"
@@ -116,6 +118,26 @@ TEST(HandleFamilyTest, ServiceLimits) {
   ServiceConfig small;
   small.decode.json.max_bytes = 64;
   ExpectProblem(std::string(100, ' '), 413, "", small);
+}
+
+// A stable multilinear family in 12 parameters (s³ + 3S s² + 3S s + S, S = 1 + Σq + q1·q2 ≥ 1:
+// a2·a1 = 9S² > S by hand) has no witness, so the worst-case search runs to its end: thousands of evaluations.
+// With a 1 ms deadline it answers 504, not "no counterexample found".
+TEST(HandleFamilyTest, WorstCaseSearchKeepsTheDeadline) {
+  std::string sum = "1";
+  Json params = Json::object();
+  for (int j = 1; j <= 12; ++j) {
+    sum += "+q" + std::to_string(j);
+    params["q" + std::to_string(j)] = {0, 1};
+  }
+  sum += "+q1*q2";
+  const std::string body =
+      Json{{"coefficients", {"1", "3*(" + sum + ")", "3*(" + sum + ")", sum}}, {"parameters", params}}.dump();
+  Json full = Ok(body);
+  EXPECT_EQ(full["robustly_stable"], nullptr) << full.dump();
+  ServiceConfig quick;
+  quick.analysis.deadline = std::chrono::milliseconds(1);
+  ExpectProblem(body, 504, "", quick);
 }
 
 }  // namespace

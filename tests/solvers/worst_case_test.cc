@@ -67,5 +67,48 @@ TEST(WorstCaseTest, PolynomialDependenceInsideTheBox) {
   EXPECT_LE(q * q - q + MakeRational(1, 8), 0);
 }
 
+// The deadline covers every stage. A stable cubic in m parameters, with S = 1 + Σq ≥ 1,
+// s³ + 3S⁴s² + 3S⁴s + S⁴ with q ∈ [0, 1]^m (a2·a1 = 9S⁸ > S⁴ = a0 by hand), gives no witness
+// (each coefficient has C(m+4, 4) terms, so a member costs tens of microseconds), so without a deadline the search runs all its stages; with 1 ms it must stop with
+// DeadlineExceeded — in the 2^10 vertices for m = 10, in NLopt for m = 12 (no vertices) — and
+// never claim "no destabilising member found" for a search it cut short.
+PolynomialFamily StableCubicIn(int m) {
+  std::string sum = "1";
+  std::vector<std::string> names;
+  std::vector<std::pair<Rational, Rational>> boxes;
+  for (int j = 1; j <= m; ++j) {
+    names.push_back("q" + std::to_string(j));
+    boxes.emplace_back(0, 1);
+    sum += " + q" + std::to_string(j);
+  }
+  const std::string s4 = "(" + sum + ")^4";
+  return FamilyFrom({"1", "3*" + s4, "3*" + s4, s4}, names, boxes);
+}
+
+TEST(WorstCaseTest, DeadlineStopsTheVertexStage) {
+  const PolynomialFamily f = StableCubicIn(10);
+  StatusOr<WorstCaseResult> full = SearchDestabilisingMember(f, 0);
+  ASSERT_TRUE(full.ok());
+  EXPECT_FALSE(full->witness.has_value());
+  EXPECT_GT(full->evaluations, 1024);
+  WorstCaseOptions o;
+  o.deadline_ms = 1;
+  StatusOr<WorstCaseResult> cut = SearchDestabilisingMember(f, 0, o);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded) << cut.status().message();
+  EXPECT_NE(cut.status().message().find("vertices"), std::string::npos) << cut.status().message();
+}
+
+TEST(WorstCaseTest, DeadlineStopsTheOptimiser) {
+  const PolynomialFamily f = StableCubicIn(12);
+  WorstCaseOptions o;
+  o.deadline_ms = 1;
+  StatusOr<WorstCaseResult> cut = SearchDestabilisingMember(f, 0, o);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded) << cut.status().message();
+  o.deadline_ms = -1;
+  EXPECT_EQ(SearchDestabilisingMember(f, 0, o).status().code(), StatusCode::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace dob
