@@ -56,21 +56,38 @@ CommonFactorSplit SplitCommonFactor(const PolynomialFamily& family) {
     whole += family.coefficients[k] * MultiPolynomial::FromUnivariate(family.num_variables(), fv::kS,
                                                                       Polynomial::Monomial(1, static_cast<int>(k)));
   }
-  auto groups = whole.CollectIn(fv::kS);
+  const std::map<MultiPolynomial::Exponents, Polynomial> groups = whole.CollectIn(fv::kS);
+  // The gcd of the two lowest-degree groups is the candidate; each other group is then only
+  // divided (its quotient is needed anyway), and a gcd is taken again only for a group the
+  // candidate does not divide. Gcds over Q are the costly part: most families need one.
+  std::vector<const std::pair<const MultiPolynomial::Exponents, Polynomial>*> order;
+  for (const auto& g : groups) order.push_back(&g);
+  std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->second.degree() < b->second.degree(); });
   Polynomial factor;
-  for (const auto& [e, p] : groups) {
-    factor = Gcd(factor, p);
-    if (factor.degree() == 0) break;
+  std::vector<Polynomial> quotients(order.size());
+  bool divided_all = false;
+  while (!divided_all) {
+    divided_all = true;
+    if (factor.is_zero()) {
+      for (std::size_t i = 0; i < order.size() && i < 2; ++i) factor = Gcd(factor, order[i]->second);
+    }
+    if (factor.degree() < 1) return {Polynomial::Constant(1), family};
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      PolynomialDivision d = DivideWithRemainder(order[i]->second, factor);
+      if (!d.remainder.is_zero()) {
+        factor = Gcd(factor, order[i]->second);
+        divided_all = false;
+        break;
+      }
+      quotients[i] = std::move(d.quotient);
+    }
   }
-  if (factor.degree() < 1) return {Polynomial::Constant(1), family};
   MultiPolynomial rest(family.num_variables());
-  for (const auto& [e, p] : groups) {
-    PolynomialDivision d = DivideWithRemainder(p, factor);
-    assert(d.remainder.is_zero());
-    MultiPolynomial::Exponents full = e;  // this group's (g0, q) exponents, with s re-attached
-    for (int k = 0; k <= d.quotient.degree(); ++k) {
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    MultiPolynomial::Exponents full = order[i]->first;  // this group's (g0, q) exponents, with s re-attached
+    for (int k = 0; k <= quotients[i].degree(); ++k) {
       full[fv::kS] = k;
-      rest += MultiPolynomial::Monomial(full, d.quotient.coefficient(k));
+      rest += MultiPolynomial::Monomial(full, quotients[i].coefficient(k));
     }
   }
   return {factor, PolynomialFamily::FromPolynomial(rest, family.parameters)};

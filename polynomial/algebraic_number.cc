@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <optional>
 
 namespace dob {
 
@@ -43,18 +45,6 @@ int AlgebraicNumber::SignAt(const Rational& x) const {
 
 namespace {
 
-// x rounded down to a multiple of 2^-bits: keeps Newton's iterates small.
-Rational RoundToDyadic(const Rational& x, long bits) {
-  Integer scaled_num = x.get_num();
-  mpz_mul_2exp(scaled_num.get_mpz_t(), scaled_num.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
-  Integer q;
-  mpz_fdiv_q(q.get_mpz_t(), scaled_num.get_mpz_t(), x.get_den_mpz_t());
-  Rational r(q);
-  mpz_mul_2exp(r.get_den_mpz_t(), r.get_den_mpz_t(), static_cast<mp_bitcnt_t>(bits));
-  r.canonicalize();
-  return r;
-}
-
 // Bits b with 2^-b <= w (w > 0).
 long BitsFor(const Rational& w) {
   long bits = static_cast<long>(mpz_sizeinbase(w.get_den_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(w.get_num_mpz_t(), 2)) + 1;
@@ -63,23 +53,75 @@ long BitsFor(const Rational& w) {
 
 }  // namespace
 
+namespace {
+
+// A double start for Newton's method: Newton in long double from the midpoint, or nullopt when
+// it leaves the interval, stalls or overflows. Only a starting point: the exact iterations and
+// the certificate below decide, so a poor start costs time, never correctness.
+std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Rational& lower, const Rational& upper) {
+  std::vector<long double> c;
+  c.reserve(a.size());
+  for (const auto& x : a) {
+    const double d = ToDouble(Rational(x));
+    if (!std::isfinite(d)) return std::nullopt;
+    c.push_back(d);
+  }
+  const long double lo = ToDouble(lower), hi = ToDouble(upper);
+  long double x = (lo + hi) / 2;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    long double v = c.back(), dv = 0;
+    for (std::size_t i = c.size() - 1; i-- > 0;) {
+      dv = dv * x + v;
+      v = v * x + c[i];
+    }
+    if (!std::isfinite(v) || !std::isfinite(dv) || dv == 0) return std::nullopt;
+    const long double next = x - v / dv;
+    if (!(next >= lo && next <= hi)) return std::nullopt;
+    const bool done = std::abs(next - x) <= 1e-18L * std::abs(next);
+    x = next;
+    if (done) return Rational(static_cast<double>(x));
+  }
+  return std::nullopt;
+}
+
+// floor(v·2^bits)/2^bits for v = n/d (d ≠ 0), in lowest terms without a general gcd: keeps
+// Newton's iterates small.
+Rational DyadicFloor(Integer n, Integer d, long bits) {
+  if (sgn(d) < 0) {
+    n = -n;
+    d = -d;
+  }
+  mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
+  Integer t;
+  mpz_fdiv_q(t.get_mpz_t(), n.get_mpz_t(), d.get_mpz_t());
+  const long shift = t == 0 ? bits : std::min<long>(bits, static_cast<long>(mpz_scan1(t.get_mpz_t(), 0)));
+  Rational r;
+  mpz_tdiv_q_2exp(mpq_numref(r.get_mpq_t()), t.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
+  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), mpq_denref(r.get_mpq_t()), static_cast<mp_bitcnt_t>(bits - shift));
+  return r;
+}
+
+}  // namespace
+
 bool AlgebraicNumber::TryNewton(const Rational& width) {
-  // Newton's method from the midpoint, on dyadic iterates, then an exact certificate: the new
-  // interval is accepted only if the defining polynomial changes sign across it (it lies
-  // inside the isolating interval, so it then isolates the same root).
+  // Newton's method on dyadic iterates, from a long-double estimate when there is one (two exact
+  // steps then reach 1e-32) else from the midpoint, then an exact certificate: the new interval
+  // is accepted only if the defining polynomial changes sign across it (it lies inside the
+  // isolating interval, so it then isolates the same root).
   const Rational target = width / 4;
   const long bits = BitsFor(target) + 8;
   std::vector<Integer> derivative;
   for (std::size_t i = 1; i < integer_coefficients_.size(); ++i) derivative.push_back(integer_coefficients_[i] * static_cast<long>(i));
-  Rational x = (lower_ + upper_) / 2;
+  Rational x = FloatingStart(integer_coefficients_, lower_, upper_).value_or((lower_ + upper_) / 2);
+  if (x < lower_ || x > upper_) x = (lower_ + upper_) / 2;
   bool converged = false;
   for (int iteration = 0; iteration < 10 && !converged; ++iteration) {
-    // p(x)/p'(x) = N/(M·q) with N = q^n·p(x), M = q^(n−1)·p'(x), x = p/q.
+    // x − p(x)/p'(x) = (p·M − N)/(q·M) with N = q^n·p(x), M = q^(n−1)·p'(x), x = p/q.
     Integer m = HomogeneousValue(derivative, x.get_num(), x.get_den());
     if (m == 0) return false;
-    Rational step(HomogeneousValue(integer_coefficients_, x.get_num(), x.get_den()), m * x.get_den());
-    step.canonicalize();
-    Rational next = RoundToDyadic(x - step, bits);
+    const Integer n = HomogeneousValue(integer_coefficients_, x.get_num(), x.get_den());
+    Rational next = DyadicFloor(x.get_num() * m - n, x.get_den() * m, bits);
     if (next < lower_ || next > upper_) return false;
     converged = abs(next - x) <= target;
     x = std::move(next);

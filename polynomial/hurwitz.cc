@@ -1,5 +1,6 @@
 #include "polynomial/hurwitz.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace dob {
@@ -69,30 +70,69 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
 }
 
 Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
+  const int n = static_cast<int>(a.size()) - 1;
+  assert(k >= 1 && k <= n);
   int d = 0;
   for (const auto& c : a) d = std::max(d, c.degree());
-  const int points = k * d + 1;
-  // Newton interpolation through (x_i, Δ_k(x_i)) at x_i = 0, 1, ..., points-1.
-  std::vector<Rational> xs, divided;
-  std::vector<Rational> values(a.size());
-  for (int i = 0; i < points; ++i) {
-    Rational x = i;
-    for (std::size_t j = 0; j < a.size(); ++j) values[j] = a[j].Evaluate(x);
-    xs.push_back(x);
-    divided.push_back(HurwitzDeterminant(values, k));
+  // All in integers (rational arithmetic spent most of its time in gcds): with L the lcm of every
+  // denominator, Δ_k(L·a) = L^k·Δ_k(a), an integer polynomial in g0 of degree ≤ k·d.
+  Integer lcm = 1;
+  for (const auto& c : a) {
+    for (const auto& x : c.coefficients()) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
   }
-  for (int level = 1; level < points; ++level) {
-    for (int i = points - 1; i >= level; --i) {
-      divided[static_cast<std::size_t>(i)] = (divided[static_cast<std::size_t>(i)] - divided[static_cast<std::size_t>(i - 1)]) /
-                                             (xs[static_cast<std::size_t>(i)] - xs[static_cast<std::size_t>(i - level)]);
+  std::vector<std::vector<Integer>> scaled(a.size());
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    for (const auto& x : a[j].coefficients()) scaled[j].push_back(x.get_num() * (lcm / x.get_den()));
+  }
+  // Values f(x) = Δ_k(L·a)(x) at x = 0, 1, ..., N with N = k·d.
+  const int last = k * d;
+  std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
+  std::vector<Integer> at(a.size());
+  std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
+  for (int x = 0; x <= last; ++x) {
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      Integer v = 0;  // Horner
+      for (auto c = scaled[j].rbegin(); c != scaled[j].rend(); ++c) v = v * x + *c;
+      at[j] = std::move(v);
     }
+    for (int i = 1; i <= k; ++i) {
+      for (int j = 1; j <= k; ++j) {
+        const int index = n - 2 * j + i;
+        m[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j - 1)] =
+            index >= 0 && index <= n ? at[static_cast<std::size_t>(index)] : Integer(0);
+      }
+    }
+    f[static_cast<std::size_t>(x)] = Determinant(m);
   }
-  Polynomial result;
-  for (int i = points - 1; i >= 0; --i) {
-    result = result * Polynomial(std::vector<Rational>{-xs[static_cast<std::size_t>(i)], 1}) +
-             Polynomial::Constant(divided[static_cast<std::size_t>(i)]);
+  // Forward differences: f[i] becomes Δ^i f(0), integers, and f(x) = Σ Δ^i f(0)·C(x, i).
+  for (int level = 1; level <= last; ++level) {
+    for (int i = last; i >= level; --i) f[static_cast<std::size_t>(i)] -= f[static_cast<std::size_t>(i - 1)];
   }
-  return result;
+  // N!·f(x) = U_0 with U_N = Δ^N f(0), U_i = Δ^i f(0)·N!/i! + (x − i)·U_{i+1}: integers throughout.
+  std::vector<Integer> u{f[static_cast<std::size_t>(last)]};
+  Integer ratio = 1;  // N!/i!
+  for (int i = last - 1; i >= 0; --i) {
+    ratio *= i + 1;
+    std::vector<Integer> next(u.size() + 1);
+    for (std::size_t c = 0; c < u.size(); ++c) {
+      next[c + 1] += u[c];
+      next[c] -= u[c] * i;
+    }
+    next[0] += f[static_cast<std::size_t>(i)] * ratio;
+    u = std::move(next);
+  }
+  // Divide by N!·L^k (= ratio·L^k now) to get Δ_k(a) itself.
+  Integer scale;
+  mpz_pow_ui(scale.get_mpz_t(), lcm.get_mpz_t(), static_cast<unsigned long>(k));
+  scale *= ratio;
+  std::vector<Rational> out;
+  out.reserve(u.size());
+  for (auto& c : u) {
+    Rational r(c, scale);
+    r.canonicalize();
+    out.push_back(std::move(r));
+  }
+  return Polynomial(std::move(out));
 }
 
 bool IsHurwitz(const std::vector<Rational>& a) {

@@ -53,6 +53,28 @@ KReal ToKernel(const AlgebraicNumber& x) {
   return KReal(ToKernel(x.defining_polynomial()), KBound(x.lower().get_mpq_t()), KBound(x.upper().get_mpq_t()));
 }
 
+// Sign changes in the coefficient sequence (zeros skipped): an upper bound on the number of
+// positive roots, with the same parity.
+int SignVariations(const Polynomial& p) {
+  int changes = 0, last = 0;
+  for (const auto& c : p.coefficients()) {
+    const int s = sgn(c);
+    if (s == 0) continue;
+    if (last != 0 && s != last) ++changes;
+    last = s;
+  }
+  return changes;
+}
+
+// p / g0^j for the largest j: a root at 0 is not positive, and the rest isolates faster.
+Polynomial WithoutRootAtZero(const Polynomial& p) {
+  const std::vector<Rational>& a = p.coefficients();
+  std::size_t j = 0;
+  while (j < a.size() && a[j] == 0) ++j;
+  if (j == 0) return p;
+  return Polynomial(std::vector<Rational>(a.begin() + static_cast<std::ptrdiff_t>(j), a.end()));
+}
+
 }  // namespace
 
 struct RootIsolationCache::Impl {
@@ -76,7 +98,10 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& po
     std::vector<std::pair<Polynomial, std::vector<KReal>>> solved;
     for (std::size_t i = 0; i < polynomials.size(); ++i) {
       if (polynomials[i].degree() < 1) continue;
-      Polynomial primitive = PrimitivePart(polynomials[i]);
+      // Descartes' rule of signs: no sign change in the coefficients, no positive root. Most
+      // leading-coefficient and constant-term conditions (and many determinants) end here.
+      if (SignVariations(polynomials[i]) == 0) continue;
+      Polynomial primitive = PrimitivePart(WithoutRootAtZero(polynomials[i]));
       auto same = std::find_if(solved.begin(), solved.end(), [&](const auto& s) { return s.first == primitive; });
       if (same == solved.end() && cache != nullptr) {
         auto hit = cache->impl().positive_roots.find(PrimitiveIntegerCoefficients(primitive));

@@ -64,6 +64,23 @@ TEST(HurwitzDeterminantTest, PolynomialCoefficientsByInterpolation) {
   }
 }
 
+// Rational coefficients of several degrees in g: the interpolant equals the pointwise Δ_k at
+// non-integer g too (the interpolation nodes are integers), for every k.
+TEST(HurwitzDeterminantTest, RationalCoefficientsOfHigherDegree) {
+  std::vector<Polynomial> a = {Polynomial({Rational(3, 7), 0, Rational(-5, 2)}), Polynomial({1, Rational(2, 3)}),
+                               Polynomial({Rational(-1, 9), 4, 0, Rational(1, 5)}), Polynomial({2}),
+                               Polynomial({0, Rational(7, 4), Rational(1, 3)}), Polynomial({Rational(11, 13), -1}),
+                               Polynomial({5, 0, Rational(-2, 11)})};
+  for (int k = 1; k <= 6; ++k) {
+    const Polynomial d = HurwitzDeterminant(a, k);
+    for (const Rational g : {Rational(1, 3), Rational(-5, 2), Rational(7, 11), Rational(0), Rational(19, 4)}) {
+      std::vector<Rational> at;
+      for (const auto& c : a) at.push_back(c.Evaluate(g));
+      EXPECT_EQ(d.Evaluate(g), HurwitzDeterminant(at, k)) << "k = " << k << ", g = " << g;
+    }
+  }
+}
+
 TEST(IsHurwitzTest, KnownRootSets) {
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -1, -1, -1, -1})));          // (s+1)^5
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -2, -3})));
