@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz (clang, -fsanitize=fuzzer,address,undefined; every
-# library instrumented) into build-fuzz/ and runs each one for SECONDS (default 60) over a COPY of
+# library instrumented) into build-fuzz/ and runs each one for SECONDS (default 45) over a COPY of
 # its committed seed corpus: CI never grows tests/fuzz/corpus. Fails on any finding — a crash, a
 # sanitizer report, a leak, an input slower than the per-input timeout, a broken invariant
 # (tests/fuzz/fuzz_common.h) or more memory than the RSS limit; the input is kept as
@@ -14,10 +14,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-seconds=${1:-60}
+seconds=${1:-45}
 shift || true
 harnesses=("$@")
-if (( ${#harnesses[@]} == 0 )); then harnesses=(fuzz_decode_g_lower fuzz_decode_family fuzz_handle); fi
+if (( ${#harnesses[@]} == 0 )); then harnesses=(fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle); fi
 build=${DOB_FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${DOB_JOBS:-2}
 timeout=${DOB_FUZZ_TIMEOUT:-20}

@@ -2,7 +2,7 @@
 # Quick start 2: install what is missing, build Release with tests, run every test (CTest); then
 # the assurance stages (issue 5): every test again under ASan+UBSan (scripts/sanitize.sh,
 # build-asan/) and each libFuzzer harness time-boxed (scripts/fuzz.sh, build-fuzz/).
-# DOB_ASSURANCE=0 stops after the Release tests; DOB_FUZZ_SECONDS (default 60) per harness.
+# DOB_ASSURANCE=0 stops after the Release tests; DOB_FUZZ_SECONDS (default 45) per harness.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t0=$SECONDS
@@ -15,5 +15,5 @@ t1=$SECONDS
 bash scripts/sanitize.sh
 echo "test: sanitizer build and tests took $((SECONDS - t1)) s"
 t2=$SECONDS
-bash scripts/fuzz.sh "${DOB_FUZZ_SECONDS:-60}"
+bash scripts/fuzz.sh "${DOB_FUZZ_SECONDS:-45}"
 echo "test: fuzzing took $((SECONDS - t2)) s; $((SECONDS - t0)) s in all"

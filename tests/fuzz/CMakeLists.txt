@@ -1,6 +1,9 @@
 # tests/fuzz — libFuzzer harnesses (issue 5 "Assurance"), their seed corpus and dictionary.
 #   fuzz_decode_g_lower  DecodeGLowerRequest (proto/request.h) under small limits
 #   fuzz_decode_family   DecodeFamilyRequest (proto/family_request.h) under small limits
+#   fuzz_decode_batch_sweep  SplitBatchLines + DecodeBatchLine (proto/batch.h) or
+#                        DecodeSweepRequest + DecodeSweepPoint (proto/sweep.h), as the first input
+#                        byte picks, under small limits
 #   fuzz_handle          HandleGLower + HandleFamily (server/) with a small ServiceConfig:
 #                        status and JSON invariants of every reply
 # Small limits and the invariants live in fuzz_common.h; seeds in corpus/<harness>/, JSON tokens
@@ -14,7 +17,7 @@
 # - otherwise (added by tests/CMakeLists.txt, any compiler): `<harness>_replay` links
 #   replay_main.cc instead and CTest `<harness>_replay` replays the committed seeds — a
 #   regression test in the Release build and, under scripts/sanitize.sh, with ASan/UBSan.
-set(DOB_FUZZ_HARNESSES fuzz_decode_g_lower fuzz_decode_family fuzz_handle)
+set(DOB_FUZZ_HARNESSES fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle)
 foreach(h IN LISTS DOB_FUZZ_HARNESSES)
   if(DOB_FUZZ)
     set(target ${h})
