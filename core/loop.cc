@@ -1,5 +1,7 @@
 #include "core/loop.h"
 
+#include <algorithm>
+
 #include "polynomial/hurwitz.h"
 
 namespace dob {
@@ -40,11 +42,12 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
   return out;
 }
 
-LoopFamily Finish(Loop loop, const MultiPolynomial& p, const std::vector<UncertainParameter>& parameters) {
+// `p` is the characteristic polynomial divided by the monic `known` factor already.
+LoopFamily Finish(Loop loop, const Polynomial& known, const MultiPolynomial& p, const std::vector<UncertainParameter>& parameters) {
   CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(p, parameters));
   LoopFamily f;
   f.loop = loop;
-  f.common_factor = split.factor;
+  f.common_factor = known * split.factor;
   f.common_factor_hurwitz = IsHurwitz(split.factor);
   f.reduced = std::move(split.rest);
   return f;
@@ -89,12 +92,33 @@ DobLoops BuildLoopFamilies(const DobProblem& problem) {
   e[fv::kS] = 0;
   e[fv::kG0] = order;
   const MultiPolynomial qn = MultiPolynomial::Monomial(e, 1);
-  MultiPolynomial nn = in_s(problem.nominal.numerator), dn = in_s(problem.nominal.denominator);
-  MultiPolynomial inner = nn * plant.denominator * (qd - qn) + plant.numerator * dn * qn;
-  MultiPolynomial outer = in_s(out.controller.denominator) * inner +
-                          plant.numerator * nn * in_s(out.controller.numerator) * qd;
-  out.inner = Finish(Loop::kInner, inner, plant.parameters);
-  out.outer = Finish(Loop::kOuter, outer, plant.parameters);
+  // inner = Nn·Pd·(Qd − Qn) + Pn·Dn·Qn and outer = Cd·inner + Pn·Nn·Cn·Qd. When the plant
+  // numerator is exact, F = gcd(Nn, Pn) divides both (in the paper's setting Pn = Nn, the usual
+  // shared factor): it is divided out before the products, so that SplitCommonFactor only has
+  // to look for what else is shared — the same factor in the end, found at a fraction of the
+  // cost (gcds and divisions over Q[s] of every coefficient group were a tenth of a request).
+  Polynomial known = Polynomial::Constant(1);
+  Polynomial nominal_numerator = problem.nominal.numerator;
+  MultiPolynomial pn = plant.numerator;
+  const auto& pn_ranges = problem.plant.numerator.ascending;
+  if (std::all_of(pn_ranges.begin(), pn_ranges.end(), [](const CoefficientRange& c) { return c.is_exact(); })) {
+    std::vector<Rational> ascending;
+    for (const auto& c : pn_ranges) ascending.push_back(c.lo);
+    const Polynomial exact(std::move(ascending));
+    known = Gcd(nominal_numerator, exact);
+    if (known.degree() >= 1) {
+      nominal_numerator = DivideWithRemainder(nominal_numerator, known).quotient;
+      pn = in_s(DivideWithRemainder(exact, known).quotient);
+    } else {
+      known = Polynomial::Constant(1);
+    }
+  }
+  MultiPolynomial nn = in_s(nominal_numerator), dn = in_s(problem.nominal.denominator);
+  MultiPolynomial inner = nn * plant.denominator * (qd - qn) + pn * dn * qn;
+  MultiPolynomial outer = in_s(out.controller.denominator) * inner + pn * in_s(problem.nominal.numerator) *
+                                                                         in_s(out.controller.numerator) * qd;
+  out.inner = Finish(Loop::kInner, known, inner, plant.parameters);
+  out.outer = Finish(Loop::kOuter, known, outer, plant.parameters);
   return out;
 }
 
