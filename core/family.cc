@@ -51,46 +51,53 @@ FamilyStructure ClassifyStructure(const PolynomialFamily& family) {
 }
 
 CommonFactorSplit SplitCommonFactor(const PolynomialFamily& family) {
-  MultiPolynomial whole(family.num_variables());
-  for (std::size_t k = 0; k < family.coefficients.size(); ++k) {
-    whole += family.coefficients[k] * MultiPolynomial::FromUnivariate(family.num_variables(), fv::kS,
-                                                                      Polynomial::Monomial(1, static_cast<int>(k)));
-  }
-  const std::map<MultiPolynomial::Exponents, Polynomial> groups = whole.CollectIn(fv::kS);
-  // The gcd of the two lowest-degree groups is the candidate; each other group is then only
-  // divided (its quotient is needed anyway), and a gcd is taken again only for a group the
-  // candidate does not divide. Gcds over Q are the costly part: most families need one.
-  std::vector<const std::pair<const MultiPolynomial::Exponents, Polynomial>*> order;
-  for (const auto& g : groups) order.push_back(&g);
-  std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->second.degree() < b->second.degree(); });
-  Polynomial factor;
-  std::vector<Polynomial> quotients(order.size());
-  bool divided_all = false;
-  while (!divided_all) {
-    divided_all = true;
-    if (factor.is_zero()) {
-      for (std::size_t i = 0; i < order.size() && i < 2; ++i) factor = Gcd(factor, order[i]->second);
+  // Group the terms by their (g0, q) exponents: each group is a polynomial in s.
+  std::map<MultiPolynomial::Exponents, std::vector<Rational>> ascending;
+  const std::size_t n = family.coefficients.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (const auto& [e, c] : family.coefficients[k].terms()) {
+      std::vector<Rational>& a = ascending[e];
+      if (a.empty()) a.resize(n);
+      a[k] = c;
     }
+  }
+  std::vector<MultiPolynomial::Exponents> keys;
+  std::vector<Polynomial> groups;
+  for (auto& [e, a] : ascending) {
+    keys.push_back(e);
+    groups.emplace_back(std::move(a));
+  }
+  if (groups.empty()) return {Polynomial::Constant(1), family};
+  // Candidate: gcd(G_0, Σ c_i·G_i) for fixed small multipliers c_i. The true gcd divides it, so
+  // a constant candidate proves there is no common factor with one gcd over Q (the costly part);
+  // otherwise every group is divided (the quotients are needed anyway) and, should one not be
+  // divisible, the gcd is taken with it and the divisions start again.
+  Polynomial combination;
+  for (std::size_t i = 0; i < groups.size(); ++i) combination += groups[i] * Rational(static_cast<long>(2 * i + 1 + (i * i) % 7));
+  Polynomial factor = Gcd(groups.front(), combination);
+  std::vector<Polynomial> quotients(groups.size());
+  for (std::size_t i = 0; i < groups.size();) {
     if (factor.degree() < 1) return {Polynomial::Constant(1), family};
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      PolynomialDivision d = DivideWithRemainder(order[i]->second, factor);
-      if (!d.remainder.is_zero()) {
-        factor = Gcd(factor, order[i]->second);
-        divided_all = false;
-        break;
-      }
-      quotients[i] = std::move(d.quotient);
+    PolynomialDivision d = DivideWithRemainder(groups[i], factor);
+    if (!d.remainder.is_zero()) {
+      factor = Gcd(factor, groups[i]);
+      i = 0;
+      continue;
     }
+    quotients[i++] = std::move(d.quotient);
   }
-  MultiPolynomial rest(family.num_variables());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    MultiPolynomial::Exponents full = order[i]->first;  // this group's (g0, q) exponents, with s re-attached
+  PolynomialFamily rest;
+  rest.parameters = family.parameters;
+  int degree = 0;
+  for (const auto& q : quotients) degree = std::max(degree, q.degree());
+  rest.coefficients.assign(static_cast<std::size_t>(degree) + 1, MultiPolynomial(family.num_variables()));
+  for (std::size_t i = 0; i < quotients.size(); ++i) {
     for (int k = 0; k <= quotients[i].degree(); ++k) {
-      full[fv::kS] = k;
-      rest += MultiPolynomial::Monomial(full, quotients[i].coefficient(k));
+      if (quotients[i].coefficient(k) == 0) continue;
+      rest.coefficients[static_cast<std::size_t>(k)] += MultiPolynomial::Monomial(keys[i], quotients[i].coefficient(k));
     }
   }
-  return {factor, PolynomialFamily::FromPolynomial(rest, family.parameters)};
+  return {factor, std::move(rest)};
 }
 
 std::vector<AffineCoefficient> AffineForm(const PolynomialFamily& family) {
