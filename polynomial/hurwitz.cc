@@ -144,19 +144,34 @@ bool IsHurwitz(const std::vector<Rational>& a) {
   for (const auto& c : a) {
     if (sgn(c) != sign) return false;
   }
-  // Routh array, rows of descending-power coefficients a_n, a_{n-2}, ... and a_{n-1}, a_{n-3}, ...
-  std::vector<Rational> upper, lower;
-  for (std::size_t k = 0; k <= n; k += 2) upper.push_back(sign > 0 ? a[n - k] : Rational(-a[n - k]));
-  for (std::size_t k = 1; k <= n; k += 2) lower.push_back(sign > 0 ? a[n - k] : Rational(-a[n - k]));
+  // The Routh array in integers, fraction-free: with the coefficients scaled to positive
+  // integers b, row F_k = Δ_{k−1}·R_k of the rational array R (Δ_0 = Δ_{−1} = 1), so that
+  // F_k[0] = Δ_k and F_{k+1}[i] = (F_k[0]·F_{k−1}[i+1] − F_{k−1}[0]·F_k[i+1]) / Δ_{k−2}, an exact
+  // division (the entries are minors of the Hurwitz matrix). Hurwitz iff every F_k[0] > 0.
+  Integer lcm = 1;
+  for (const auto& c : a) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<Integer> b(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    b[i] = a[i].get_num() * (lcm / a[i].get_den());
+    if (sign < 0) b[i] = -b[i];
+  }
+  std::vector<Integer> upper, lower;
+  for (std::size_t k = 0; k <= n; k += 2) upper.push_back(b[n - k]);
+  for (std::size_t k = 1; k <= n; k += 2) lower.push_back(b[n - k]);
+  std::vector<Integer> first = {upper[0], lower[0]};  // F_k[0]
   for (std::size_t row = 1; row < n; ++row) {
     if (lower.empty() || lower[0] <= 0) return false;
-    std::vector<Rational> next;
+    const Integer divisor = row >= 3 ? first[row - 2] : Integer(1);  // Δ_{row−2}
+    std::vector<Integer> next;
     for (std::size_t i = 0; i + 1 < upper.size(); ++i) {
-      Rational below = i + 1 < lower.size() ? lower[i + 1] : Rational(0);
-      next.push_back(upper[i + 1] - upper[0] * below / lower[0]);
+      Integer v = lower[0] * upper[i + 1];
+      if (i + 1 < lower.size()) v -= upper[0] * lower[i + 1];
+      if (divisor != 1) mpz_divexact(v.get_mpz_t(), v.get_mpz_t(), divisor.get_mpz_t());
+      next.push_back(std::move(v));
     }
     upper = std::move(lower);
     lower = std::move(next);
+    first.push_back(lower.empty() ? Integer(0) : lower[0]);
   }
   return !lower.empty() && lower[0] > 0;
 }

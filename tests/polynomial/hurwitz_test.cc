@@ -73,7 +73,7 @@ TEST(HurwitzDeterminantTest, RationalCoefficientsOfHigherDegree) {
                                Polynomial({5, 0, Rational(-2, 11)})};
   for (int k = 1; k <= 6; ++k) {
     const Polynomial d = HurwitzDeterminant(a, k);
-    for (const Rational g : {Rational(1, 3), Rational(-5, 2), Rational(7, 11), Rational(0), Rational(19, 4)}) {
+    for (const Rational& g : {Rational(1, 3), Rational(-5, 2), Rational(7, 11), Rational(0), Rational(19, 4)}) {
       std::vector<Rational> at;
       for (const auto& c : a) at.push_back(c.Evaluate(g));
       EXPECT_EQ(d.Evaluate(g), HurwitzDeterminant(at, k)) << "k = " << k << ", g = " << g;
@@ -96,6 +96,41 @@ TEST(IsHurwitzTest, KnownRootSets) {
   EXPECT_TRUE(IsHurwitz(std::vector<Rational>{1, 2, 3, 1, 1}));
   // s^4 + s^3 + 2s^2 + 2s + 1: Δ3 = 4 − 1 − 4 = −1 < 0 although all coefficients are positive.
   EXPECT_FALSE(IsHurwitz(std::vector<Rational>{1, 2, 2, 1, 1}));
+}
+
+// The (fraction-free) Routh test against the Hurwitz criterion itself — a_n > 0 and every
+// Δ_k > 0, k = 1..n, each minor by Bareiss elimination — on random positive-coefficient
+// polynomials of degree 1..14 with rational coefficients near the stability boundary (both
+// answers are common), and on products of stable quadratics (Hurwitz by construction).
+TEST(IsHurwitzTest, AgreesWithTheHurwitzDeterminants) {
+  unsigned long long state = 0x9E3779B97F4A7C15ULL;
+  const auto next = [&state](int bound) {  // SplitMix64, in [1, bound]
+    state += 0x9E3779B97F4A7C15ULL;
+    unsigned long long z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<int>((z ^ (z >> 31)) % static_cast<unsigned long long>(bound)) + 1;
+  };
+  int stable = 0, unstable = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 1 + trial % 14;
+    std::vector<Rational> a;
+    for (int i = 0; i <= n; ++i) a.push_back(Rational(next(40), next(7)));
+    bool criterion = true;
+    for (int k = 1; k <= n && criterion; ++k) criterion = HurwitzDeterminant(a, k) > 0;
+    EXPECT_EQ(IsHurwitz(a), criterion) << "trial " << trial;
+    std::vector<Rational> negated;
+    for (const auto& c : a) negated.push_back(-c);
+    EXPECT_EQ(IsHurwitz(negated), criterion) << "trial " << trial;
+    (criterion ? stable : unstable) += 1;
+  }
+  EXPECT_GT(stable, 300);
+  EXPECT_GT(unstable, 300);
+  for (int trial = 0; trial < 200; ++trial) {
+    Polynomial p = Polynomial::Constant(Rational(next(9), next(9)));
+    for (int q = 0; q < 1 + trial % 7; ++q) p *= Polynomial({Rational(next(50), next(5)), Rational(next(30), next(6)), 1});
+    EXPECT_TRUE(IsHurwitz(p.coefficients())) << "trial " << trial;
+  }
 }
 
 }  // namespace
