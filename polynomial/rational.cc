@@ -1,5 +1,7 @@
 #include "polynomial/rational.h"
 
+#include <cassert>
+
 #include <mpfr.h>
 
 #include <cctype>
@@ -127,6 +129,24 @@ std::string ToDecimal(const Rational& q, int digits, DecimalRounding rounding) {
     body = body.substr(0, body.size() - digits) + "." + body.substr(body.size() - digits);
   }
   return (negative ? "-" : "") + body;
+}
+
+Rational SimplestBetween(const Rational& a, const Rational& b) {
+  assert(a < b);
+  if (a < 0 && b > 0) return 0;
+  if (b <= 0) return -SimplestBetween(-b, -a);
+  // 0 <= a < b. The smallest integer above a, if it is below b; else, with f = floor(a),
+  // x ∈ (a, b) iff 1/(x − f) ∈ (1/(b − f), 1/(a − f)), an interval above 1.
+  Integer f;
+  mpz_fdiv_q(f.get_mpz_t(), a.get_num_mpz_t(), a.get_den_mpz_t());
+  if (Rational(f + 1) < b) return Rational(f + 1);
+  const Rational low = 1 / (b - f);
+  if (a == f) {  // (low, ∞): the smallest integer above low
+    Integer g;
+    mpz_fdiv_q(g.get_mpz_t(), low.get_num_mpz_t(), low.get_den_mpz_t());
+    return f + 1 / Rational(g + 1);
+  }
+  return f + 1 / SimplestBetween(low, 1 / (a - f));
 }
 
 }  // namespace dob

@@ -44,6 +44,12 @@ StatusOr<Rational> ParseRational(std::string_view text, const RationalParseLimit
 // The exactness boundary: the double nearest to q (ties to even), via MPFR.
 double ToDouble(const Rational& q);
 
+// The simplest rational strictly between a and b (a < b): the one with the smallest
+// denominator, and of those the smallest absolute numerator (the Stern–Brocot / continued-
+// fraction choice). Used as a cheap sample point: short rationals make exact tests fast.
+// Cost: one step per partial quotient of the bounds.
+Rational SimplestBetween(const Rational& a, const Rational& b);
+
 // "p" for integers, otherwise "p/q".
 std::string ToString(const Rational& q);
 

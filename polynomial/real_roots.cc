@@ -144,7 +144,10 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& po
     auto between = kernel.bound_between_1_object();
     KReal previous = zero;
     for (const auto& r : distinct) {
-      out.gap_samples.push_back(FromBound(between(previous, r)));
+      // Disjoint isolating intervals leave an open gap (prev.high, r.low) between the roots:
+      // its simplest rational, without CGAL's refinement and comparison machinery.
+      const Rational gap_low = FromBound(previous.high()), gap_high = FromBound(r.low());
+      out.gap_samples.push_back(gap_low < gap_high ? SimplestBetween(gap_low, gap_high) : FromBound(between(previous, r)));
       previous = r;
     }
     if (distinct.empty()) {

@@ -41,6 +41,41 @@ TEST(PolynomialTest, DivisionAndGcd) {
   EXPECT_EQ(Gcd(P({2, 1}), P({3, 1})), P({1}));
 }
 
+// Gcd settles coprime pairs with a certificate modulo 2^61 − 1 and computes the rest; both
+// against Euclid over Q written out here, on random products with and without shared factors,
+// and on a leading coefficient the prime divides (no certificate possible: the full path).
+TEST(PolynomialTest, GcdAgreesWithEuclidOverQ) {
+  const auto euclid = [](Polynomial x, Polynomial y) {
+    while (!y.is_zero()) {
+      Polynomial r = DivideWithRemainder(x, y).remainder;
+      x = std::move(y);
+      y = std::move(r);
+    }
+    return x * Rational(1 / x.leading());
+  };
+  unsigned state = 12345;
+  const auto next = [&state](int bound) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<int>((state >> 8) % static_cast<unsigned>(2 * bound + 1)) - bound;
+  };
+  const auto factor = [&] { return P({Rational(next(9)), Rational(next(3) == 0 ? 1 : next(3))}); };
+  int shared = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Polynomial common = trial % 3 == 0 ? factor() : P({1});
+    Polynomial a = common, b = common;
+    for (int i = 0; i < 1 + trial % 4; ++i) a *= factor();
+    for (int i = 0; i < 1 + trial % 3; ++i) b *= factor();
+    if (a.degree() < 1 || b.degree() < 1) continue;
+    const Polynomial expected = euclid(a, b);
+    EXPECT_EQ(Gcd(a, b), expected) << a.ToString() << " | " << b.ToString();
+    shared += expected.degree() >= 1 ? 1 : 0;
+  }
+  EXPECT_GT(shared, 100);
+  const Rational p61 = Rational(Integer("2305843009213693951"));
+  EXPECT_EQ(Gcd(P({1, p61}), P({5, 1})), P({1}));
+  EXPECT_EQ(Gcd(P({1, p61}) * P({5, 1}), P({5, 1}) * P({2, 3})), P({5, 1}));
+}
+
 TEST(PolynomialTest, SquareFreeAndPrimitive) {
   Polynomial p = P({-1, 1}) * P({-1, 1}) * P({2, 1});  // (x-1)^2 (x+2)
   EXPECT_EQ(SquareFreePart(p), P({-1, 1}) * P({2, 1}));

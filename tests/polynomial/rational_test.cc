@@ -78,5 +78,45 @@ TEST(ToDecimalTest, Rounding) {
   EXPECT_EQ(ToString(Rational(-6) / 4), "-3/2");
 }
 
+// Simplest rationals by hand (continued fractions): the smallest denominator in the open
+// interval, then the smallest |numerator|; and, on a grid, against a brute-force search.
+TEST(SimplestBetweenTest, ByHandAndByBruteForce) {
+  EXPECT_EQ(SimplestBetween(Rational(1, 3), Rational(1, 2)), Rational(2, 5));
+  EXPECT_EQ(SimplestBetween(0, Rational(1, 3)), Rational(1, 4));
+  EXPECT_EQ(SimplestBetween(0, 1), Rational(1, 2));
+  EXPECT_EQ(SimplestBetween(1, 2), Rational(3, 2));
+  EXPECT_EQ(SimplestBetween(Rational(5, 2), Rational(7, 2)), 3);
+  EXPECT_EQ(SimplestBetween(Rational(-1, 2), Rational(1, 3)), 0);
+  EXPECT_EQ(SimplestBetween(Rational(-7, 2), Rational(-5, 2)), -3);
+  EXPECT_EQ(SimplestBetween(Rational(314159, 100000), Rational(31416, 10000)), Rational(355, 113));
+  EXPECT_EQ(SimplestBetween(2, 3), Rational(5, 2));  // open: neither end
+  for (int p1 = -12; p1 <= 12; ++p1) {
+    for (int q1 = 1; q1 <= 6; ++q1) {
+      for (int p2 = -12; p2 <= 12; ++p2) {
+        for (int q2 = 1; q2 <= 6; ++q2) {
+          const Rational a = MakeRational(p1, q1), b = MakeRational(p2, q2);
+          if (!(a < b)) continue;
+          Rational best;
+          bool found = false;
+          for (int q = 1; q <= 40 && !found; ++q) {  // smallest denominator, then |numerator|
+            for (int k = 0; k <= 12 * q && !found; ++k) {
+              for (int sign : {1, -1}) {
+                const Rational x = MakeRational(sign * k, q);
+                if (a < x && x < b) {
+                  best = x;
+                  found = true;
+                  break;
+                }
+              }
+            }
+          }
+          ASSERT_TRUE(found);
+          EXPECT_EQ(SimplestBetween(a, b), best) << a << " " << b;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dob
