@@ -6,11 +6,12 @@
 namespace dob {
 namespace {
 
-// Fraction-free (Bareiss) determinant over Z: every division is exact, no gcds.
-Integer Determinant(std::vector<std::vector<Integer>> m) {
+// Fraction-free (Bareiss) determinant over Z: every division is exact, no gcds. Works in
+// place on `m` (destroyed) with one temporary: the GMP calls reuse the entries' storage.
+Integer Determinant(std::vector<std::vector<Integer>>& m) {
   const std::size_t n = m.size();
   if (n == 0) return 1;
-  Integer previous = 1;
+  Integer previous = 1, t;
   int sign = 1;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (m[k][k] == 0) {
@@ -22,8 +23,9 @@ Integer Determinant(std::vector<std::vector<Integer>> m) {
     }
     for (std::size_t i = k + 1; i < n; ++i) {
       for (std::size_t j = k + 1; j < n; ++j) {
-        m[i][j] = m[i][j] * m[k][k] - m[i][k] * m[k][j];
-        mpz_divexact(m[i][j].get_mpz_t(), m[i][j].get_mpz_t(), previous.get_mpz_t());
+        mpz_mul(t.get_mpz_t(), m[i][j].get_mpz_t(), m[k][k].get_mpz_t());
+        mpz_submul(t.get_mpz_t(), m[i][k].get_mpz_t(), m[k][j].get_mpz_t());
+        mpz_divexact(m[i][j].get_mpz_t(), t.get_mpz_t(), previous.get_mpz_t());
       }
     }
     previous = m[k][k];
@@ -64,7 +66,7 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
   }
   Integer power;
   mpz_pow_ui(power.get_mpz_t(), lcm.get_mpz_t(), static_cast<unsigned long>(k));
-  Rational det(Determinant(std::move(m)), power);
+  Rational det(Determinant(m), power);
   det.canonicalize();
   return det;
 }
@@ -91,15 +93,22 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
   std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
   for (int x = 0; x <= last; ++x) {
     for (std::size_t j = 0; j < a.size(); ++j) {
-      Integer v = 0;  // Horner
-      for (auto c = scaled[j].rbegin(); c != scaled[j].rend(); ++c) v = v * x + *c;
-      at[j] = std::move(v);
+      Integer& v = at[j];  // Horner, in place
+      v = 0;
+      for (auto c = scaled[j].rbegin(); c != scaled[j].rend(); ++c) {
+        mpz_mul_si(v.get_mpz_t(), v.get_mpz_t(), x);
+        mpz_add(v.get_mpz_t(), v.get_mpz_t(), c->get_mpz_t());
+      }
     }
     for (int i = 1; i <= k; ++i) {
       for (int j = 1; j <= k; ++j) {
         const int index = n - 2 * j + i;
-        m[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j - 1)] =
-            index >= 0 && index <= n ? at[static_cast<std::size_t>(index)] : Integer(0);
+        Integer& entry = m[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j - 1)];
+        if (index >= 0 && index <= n) {
+          entry = at[static_cast<std::size_t>(index)];
+        } else {
+          entry = 0;
+        }
       }
     }
     f[static_cast<std::size_t>(x)] = Determinant(m);
@@ -136,25 +145,28 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
 }
 
 bool IsHurwitz(const std::vector<Rational>& a) {
-  if (a.empty() || a.back() == 0) return false;
-  const std::size_t n = a.size() - 1;
-  if (n == 0) return true;
-  // Necessary condition first: every coefficient non-zero with the leading one's sign.
-  const int sign = sgn(a.back());
-  for (const auto& c : a) {
-    if (sgn(c) != sign) return false;
-  }
-  // The Routh array in integers, fraction-free: with the coefficients scaled to positive
-  // integers b, row F_k = Δ_{k−1}·R_k of the rational array R (Δ_0 = Δ_{−1} = 1), so that
-  // F_k[0] = Δ_k and F_{k+1}[i] = (F_k[0]·F_{k−1}[i+1] − F_{k−1}[0]·F_k[i+1]) / Δ_{k−2}, an exact
-  // division (the entries are minors of the Hurwitz matrix). Hurwitz iff every F_k[0] > 0.
+  // Scaling by the positive lcm of the denominators keeps the roots: the integer test decides.
   Integer lcm = 1;
   for (const auto& c : a) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
   std::vector<Integer> b(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    b[i] = a[i].get_num() * (lcm / a[i].get_den());
-    if (sign < 0) b[i] = -b[i];
+  for (std::size_t i = 0; i < a.size(); ++i) b[i] = a[i].get_num() * (lcm / a[i].get_den());
+  return IsHurwitz(b);
+}
+
+bool IsHurwitz(std::vector<Integer> b) {
+  if (b.empty() || b.back() == 0) return false;
+  const std::size_t n = b.size() - 1;
+  if (n == 0) return true;
+  // Necessary condition first: every coefficient non-zero with the leading one's sign.
+  const int sign = sgn(b.back());
+  for (auto& c : b) {
+    if (sgn(c) != sign) return false;
+    if (sign < 0) c = -c;
   }
+  // The Routh array in integers, fraction-free: row F_k = Δ_{k−1}·R_k of the rational array R
+  // (Δ_0 = Δ_{−1} = 1), so that F_k[0] = Δ_k and
+  // F_{k+1}[i] = (F_k[0]·F_{k−1}[i+1] − F_{k−1}[0]·F_k[i+1]) / Δ_{k−2}, an exact division (the
+  // entries are minors of the Hurwitz matrix). Hurwitz iff every F_k[0] > 0.
   std::vector<Integer> upper, lower;
   for (std::size_t k = 0; k <= n; k += 2) upper.push_back(b[n - k]);
   for (std::size_t k = 1; k <= n; k += 2) lower.push_back(b[n - k]);

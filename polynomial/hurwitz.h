@@ -32,6 +32,9 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k);
 // the Routh array (a zero in its first column means "not Hurwitz"). Degree 0 (a non-zero
 // constant) counts as Hurwitz: it has no roots. Cost O(n^2) rational operations.
 bool IsHurwitz(const std::vector<Rational>& ascending);
+// The same test for integer coefficients (no scaling needed), e.g. a family member evaluated
+// homogeneously at a rational point. Cost O(n^2) integer operations of growing size.
+bool IsHurwitz(std::vector<Integer> ascending);
 inline bool IsHurwitz(const Polynomial& p) { return !p.is_zero() && IsHurwitz(p.coefficients()); }
 
 }  // namespace dob

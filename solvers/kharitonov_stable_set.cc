@@ -1,6 +1,7 @@
 #include "solvers/kharitonov_stable_set.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "polynomial/hurwitz.h"
 #include "polynomial/real_roots.h"
@@ -22,6 +23,68 @@ bool AllKharitonovHurwitz(const std::vector<AffineCoefficient>& form, const std:
   return true;
 }
 
+// The interval hull of one piece of the g0 axis (where no multiplier changes sign) as integer
+// polynomials in g0, all scaled by one positive integer: the gap test then evaluates them
+// homogeneously at g0 = p/q (value·q^D, D the largest degree, the same positive scale for every
+// coefficient, so the roots in s are unchanged) and runs the integer Routh test — no rational
+// arithmetic at all.
+class IntegerHull {
+ public:
+  explicit IntegerHull(const CoefficientBoundsInG0& bounds) {
+    Integer lcm = 1;
+    for (const auto* side : {&bounds.lo, &bounds.hi}) {
+      for (const auto& c : *side) {
+        degree_ = std::max(degree_, c.degree());
+        for (const auto& x : c.coefficients()) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
+      }
+    }
+    const auto scale = [&](const std::vector<Polynomial>& side) {
+      std::vector<std::vector<Integer>> out;
+      for (const auto& c : side) {
+        std::vector<Integer> ints;
+        for (const auto& x : c.coefficients()) ints.push_back(x.get_num() * (lcm / x.get_den()));
+        out.push_back(std::move(ints));
+      }
+      return out;
+    };
+    lo_ = scale(bounds.lo);
+    hi_ = scale(bounds.hi);
+  }
+
+  bool AllKharitonovHurwitz(const Rational& g0) const {
+    const std::vector<Integer> lo = At(lo_, g0), hi = At(hi_, g0);
+    if (sgn(lo.back()) * sgn(hi.back()) <= 0) return false;  // see the rational version below
+    for (KharitonovLabel label : kKharitonovLabels) {
+      if (!IsHurwitz(KharitonovPolynomial(lo, hi, label))) return false;
+    }
+    return true;
+  }
+
+ private:
+  // Σ c_i·p^i·q^(D−i) for each coefficient: its value at p/q times q^D.
+  std::vector<Integer> At(const std::vector<std::vector<Integer>>& side, const Rational& g0) const {
+    const Integer& p = g0.get_num();
+    const Integer& q = g0.get_den();
+    std::vector<Integer> q_power(static_cast<std::size_t>(degree_) + 1);
+    q_power[0] = 1;
+    for (int i = 1; i <= degree_; ++i) q_power[static_cast<std::size_t>(i)] = q_power[static_cast<std::size_t>(i - 1)] * q;
+    std::vector<Integer> out;
+    out.reserve(side.size());
+    for (const auto& c : side) {
+      Integer v = 0, p_power = 1;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        if (c[i] != 0) v += c[i] * p_power * q_power[static_cast<std::size_t>(degree_) - i];
+        if (i + 1 < c.size()) p_power *= p;
+      }
+      out.push_back(std::move(v));
+    }
+    return out;
+  }
+
+  int degree_ = 0;
+  std::vector<std::vector<Integer>> lo_, hi_;
+};
+
 }  // namespace
 
 StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& family, Loop loop,
@@ -42,12 +105,14 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
   // Conditions: the multipliers (their roots split the axis), then each piece's conditions.
   std::vector<SweepCondition> conditions;
   std::vector<int> piece_of;  // −1 for a multiplier
+  std::optional<IntegerHull> single_piece;  // the usual case: the fast gap test
   for (const auto& m : multipliers) {
     conditions.push_back({m, BoundaryCondition{}});
     piece_of.push_back(-1);
   }
   for (std::size_t piece = 0; piece < splits.gap_samples.size(); ++piece) {
     CoefficientBoundsInG0 bounds = IntervalHullBounds(form, family.parameters, splits.gap_samples[piece]);
+    if (splits.gap_samples.size() == 1) single_piece.emplace(bounds);
     for (KharitonovLabel label : kKharitonovLabels) {
       std::vector<Polynomial> k = KharitonovPolynomial(bounds.lo, bounds.hi, label);
       const auto add = [&](BoundaryCondition::Kind kind, int order, Polynomial p) {
@@ -93,7 +158,10 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
   DOB_ASSIGN_OR_RETURN(
       SweepResult sweep,
       SweepG0(
-          conditions, [&](const Rational& g) -> StatusOr<bool> { return AllKharitonovHurwitz(form, family.parameters, g); },
+          conditions,
+          [&](const Rational& g) -> StatusOr<bool> {
+            return single_piece ? single_piece->AllKharitonovHurwitz(g) : AllKharitonovHurwitz(form, family.parameters, g);
+          },
           // A vanishing condition of the point's own piece makes it unstable (DESIGN.md §2).
           [&](const AlgebraicNumber& g, const std::vector<int>& vanishing) -> StatusOr<PointVerdict> {
             return relevant(g, vanishing).empty() ? PointVerdict::kLikeNeighbours : PointVerdict::kOutside;
