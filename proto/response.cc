@@ -1,6 +1,7 @@
 #include "proto/response.h"
 
 #include <cmath>
+#include <deque>
 
 #include <nlohmann/json.hpp>
 
@@ -19,7 +20,6 @@ using json = nlohmann::ordered_json;
 
 using detail::IntegerJson;
 using Forms = detail::ExactForms;
-Forms ComputeForms(const AlgebraicNumber& x) { return detail::ComputeExactForms(x); }
 
 json ConditionJson(const BoundaryCondition& c) {
   using Source = BoundaryCondition::Source;
@@ -56,16 +56,10 @@ json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
 // stable sets), so each number's forms are computed once per response.
 class ResponseWriter {
  public:
-  Forms ExactForms(const AlgebraicNumber& x) {
-    for (const auto& [known, forms] : memo_) {
-      if (known.lower() == x.lower() && known.upper() == x.upper() &&
-          known.defining_polynomial() == x.defining_polynomial()) {
-        return forms;
-      }
-    }
-    memo_.emplace_back(x, ComputeForms(x));
-    return memo_.back().second;
-  }
+  const Forms& ExactForms(const AlgebraicNumber& x) { return Remember(x).forms; }
+
+  // `x` refined to 1e-32 (its decimal forms are then cheap): the summary line's 13 digits.
+  const AlgebraicNumber& Refined(const AlgebraicNumber& x) { return Remember(x).refined; }
 
   json StableSetJson(const StableSetInG0& set) {
     json out = json::array();
@@ -94,7 +88,23 @@ class ResponseWriter {
   json LoopJson(const LoopAnalysis& l);
 
  private:
-  std::vector<std::pair<AlgebraicNumber, Forms>> memo_;
+  struct Known {
+    AlgebraicNumber number, refined;
+    Forms forms;
+  };
+  const Known& Remember(const AlgebraicNumber& x) {
+    for (const Known& k : memo_) {
+      if (k.number.lower() == x.lower() && k.number.upper() == x.upper() &&
+          k.number.defining_polynomial() == x.defining_polynomial()) {
+        return k;
+      }
+    }
+    AlgebraicNumber refined = x;
+    Forms forms = detail::ComputeExactForms(x, &refined);
+    memo_.push_back({x, std::move(refined), std::move(forms)});
+    return memo_.back();
+  }
+  std::deque<Known> memo_;  // a deque: references to earlier entries stay valid
 };
 
 std::vector<std::string> VariableNames(const PolynomialFamily& f) {
@@ -289,7 +299,7 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
   }
   if (plots) out["plots"] = PlotsJson(r, *plots);
   out["warnings"] = r.warnings;
-  out["summary"] = r.Summary();
+  out["summary"] = r.Summary(r.g_lower && r.inner.method != Method::kNumeric ? &writer.Refined(r.g_lower->value) : nullptr);
   out["elapsed_ms"] = r.elapsed_ms;
   return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -280,7 +280,7 @@ StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0) {
 
 }  // namespace
 
-std::string AnalysisResult::Summary() const {
+std::string AnalysisResult::Summary(const AlgebraicNumber* refined_g_lower) const {
   std::ostringstream out;
   if (inner.method == Method::kNumeric) {
     if (!numeric_g_lower) return "no finite g_lower found (numeric): no scanned bandwidth makes the required loops robustly stable";
@@ -291,7 +291,7 @@ std::string AnalysisResult::Summary() const {
   if (!g_lower) {
     out << "no finite g_lower: no bandwidth makes the required loops robustly stable";
   } else {
-    out << "g_lower = " << g_lower->value.ToDecimal(13);
+    out << "g_lower = " << (refined_g_lower != nullptr ? *refined_g_lower : g_lower->value).ToDecimal(13);
     if (!g_lower->conditions.empty()) out << " (" << g_lower->conditions.front().Describe() << ")";
   }
   return out.str();

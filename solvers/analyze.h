@@ -104,7 +104,9 @@ struct AnalysisResult {
   double elapsed_ms = 0;             // analysis time, wall clock
 
   const LoopAnalysis& loop(Loop l) const { return l == Loop::kInner ? inner : outer; }
-  std::string Summary() const;  // one line: "g_lower = 24.0173230361747 (outer loop, ...)"
+  // One line: "g_lower = 24.0173230361747 (outer loop, ...)". `refined_g_lower` (optional) is
+  // g_lower itself, already refined by the caller, which saves refining it again here.
+  std::string Summary(const AlgebraicNumber* refined_g_lower = nullptr) const;
   std::string Report() const;   // a few lines per loop, for the CLI and logs
 };
 

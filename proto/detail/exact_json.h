@@ -28,7 +28,8 @@ struct ExactForms {
   Json exact;
 };
 
-inline ExactForms ComputeExactForms(const AlgebraicNumber& number) {
+// `refined` (optional) receives the number refined to 1e-32, for later decimal forms at no cost.
+inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumber* refined = nullptr) {
   AlgebraicNumber x = number;
   x.RefineToWidth(Rational(1, Integer("100000000000000000000000000000000")));
   Json out;
@@ -40,7 +41,9 @@ inline ExactForms ComputeExactForms(const AlgebraicNumber& number) {
   out["interval"] = Json::array({lo, hi});
   out["decimal"] = x.ToDecimal(30);
   if (x.is_rational()) out["rational"] = ToString(x.lower());
-  return {x.ToDouble(), std::move(out)};
+  const double value = x.ToDouble();
+  if (refined != nullptr) *refined = std::move(x);
+  return {value, std::move(out)};
 }
 
 }  // namespace dob::detail
