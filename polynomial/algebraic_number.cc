@@ -29,9 +29,10 @@ namespace {
 // Σ a_i·p^i·q^(n−i) for x = p/q: the value at x times q^n (q > 0), by homogeneous Horner.
 Integer HomogeneousValue(const std::vector<Integer>& a, const Integer& p, const Integer& q) {
   Integer value = a.back(), q_power = 1;
-  for (std::size_t i = a.size() - 1; i-- > 0;) {
-    q_power *= q;
-    value = value * p + a[i] * q_power;
+  for (std::size_t i = a.size() - 1; i-- > 0;) {  // in place: no gmpxx temporaries
+    mpz_mul(q_power.get_mpz_t(), q_power.get_mpz_t(), q.get_mpz_t());
+    mpz_mul(value.get_mpz_t(), value.get_mpz_t(), p.get_mpz_t());
+    mpz_addmul(value.get_mpz_t(), a[i].get_mpz_t(), q_power.get_mpz_t());
   }
   return value;
 }
@@ -62,7 +63,7 @@ std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Ratio
   std::vector<long double> c;
   c.reserve(a.size());
   for (const auto& x : a) {
-    const double d = ToDouble(Rational(x));
+    const double d = ToDouble(x);
     if (!std::isfinite(d)) return std::nullopt;
     c.push_back(d);
   }
@@ -164,6 +165,14 @@ void AlgebraicNumber::RefineToWidth(const Rational& width) {
 
 double AlgebraicNumber::ToDouble() const {
   if (is_rational()) return dob::ToDouble(lower_);
+  // Already narrow enough (an interval away from 0, relative width ≤ 2^-70, well inside one
+  // double ulp): no copy, no refinement — the response encoder asks after refining to 1e-32.
+  if (sgn(lower_) == sgn(upper_) && sgn(lower_) != 0) {
+    Rational width = abs(lower_) < abs(upper_) ? abs(lower_) : abs(upper_);
+    mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), 70);
+    width.canonicalize();
+    if (upper_ - lower_ <= width) return dob::ToDouble((lower_ + upper_) / 2);
+  }
   AlgebraicNumber copy = *this;
   // Zero is never an irrational root, so halving eventually leaves it outside the interval.
   while (!copy.is_rational() && copy.lower_ <= 0 && copy.upper_ >= 0) {
@@ -181,18 +190,24 @@ double AlgebraicNumber::ToDouble() const {
 }
 
 std::string AlgebraicNumber::ToDecimal(int digits) const {
-  AlgebraicNumber copy = *this;
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits + 1));
-  copy.RefineToWidth(Rational(1, 1) / scale);
+  const Rational width(Integer(1), scale);
+  if (upper_ - lower_ <= width) return dob::ToDecimal((lower_ + upper_) / 2, digits);  // narrow already
+  AlgebraicNumber copy = *this;
+  copy.RefineToWidth(width);
   return dob::ToDecimal((copy.lower_ + copy.upper_) / 2, digits);
 }
 
 std::pair<std::string, std::string> AlgebraicNumber::DecimalInterval(int digits) const {
-  AlgebraicNumber copy = *this;
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  copy.RefineToWidth(Rational(1, 1) / scale);
+  const Rational width(Integer(1), scale);
+  if (upper_ - lower_ <= width) {  // narrow already
+    return {dob::ToDecimal(lower_, digits, DecimalRounding::kFloor), dob::ToDecimal(upper_, digits, DecimalRounding::kCeil)};
+  }
+  AlgebraicNumber copy = *this;
+  copy.RefineToWidth(width);
   return {dob::ToDecimal(copy.lower_, digits, DecimalRounding::kFloor),
           dob::ToDecimal(copy.upper_, digits, DecimalRounding::kCeil)};
 }

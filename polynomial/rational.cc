@@ -5,6 +5,7 @@
 #include <mpfr.h>
 
 #include <cctype>
+#include <cstdlib>
 
 namespace dob {
 namespace {
@@ -96,6 +97,16 @@ double ToDouble(const Rational& q) {
   mpfr_t x;
   mpfr_init2(x, 53);
   mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  return d;
+}
+
+double ToDouble(const Integer& n) {
+  if (n.fits_slong_p() && std::abs(n.get_si()) < (1L << 53)) return static_cast<double>(n.get_si());  // exact
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_z(x, n.get_mpz_t(), MPFR_RNDN);
   double d = mpfr_get_d(x, MPFR_RNDN);
   mpfr_clear(x);
   return d;

@@ -43,6 +43,7 @@ StatusOr<Rational> ParseRational(std::string_view text, const RationalParseLimit
 
 // The exactness boundary: the double nearest to q (ties to even), via MPFR.
 double ToDouble(const Rational& q);
+double ToDouble(const Integer& n);  // the nearest double, as for a Rational
 
 // The simplest rational strictly between a and b (a < b): the one with the smallest
 // denominator, and of those the smallest absolute numerator (the Stern–Brocot / continued-
