@@ -44,6 +44,7 @@ HttpServer::HttpServer(HttpServerOptions options) : impl_(std::make_unique<Impl>
     return ops->ExpectContinue(req, res, *service);
   });
   svr.set_tcp_nodelay(true);
+  svr.set_keep_alive_max_count(static_cast<std::size_t>(opt.operations.keep_alive_requests));
   // httplib's default also sets SO_REUSEPORT, which lets a second server bind a port in use and
   // silently split its connections. Keep only SO_REUSEADDR (quick restarts).
   svr.set_socket_options([](socket_t sock) {

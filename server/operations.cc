@@ -78,6 +78,9 @@ Status OperationsConfig::Validate() const {
   if (max_inflight < 1 || max_inflight > 100000) return InvalidArgument("--max-inflight must be from 1 to 100000");
   if (retry_after_seconds < 0) return InvalidArgument("Retry-After must not be negative");
   if (shutdown_delay_ms < 0 || shutdown_delay_ms > 600000) return InvalidArgument("--shutdown-delay-ms must be from 0 to 600000");
+  if (keep_alive_requests < 1 || keep_alive_requests > 1000000) {
+    return InvalidArgument("--keep-alive-requests must be from 1 to 1000000");
+  }
   return Status::Ok();
 }
 
@@ -85,6 +88,9 @@ Status ApplyOperationsFlags(std::vector<std::string>& args, OperationsConfig& co
   if (const char* v = std::getenv("DOB_MAX_INFLIGHT")) DOB_RETURN_IF_ERROR(ParseInt(v, 1, 100000, "DOB_MAX_INFLIGHT", config.max_inflight));
   if (const char* v = std::getenv("DOB_SHUTDOWN_DELAY_MS")) {
     DOB_RETURN_IF_ERROR(ParseInt(v, 0, 600000, "DOB_SHUTDOWN_DELAY_MS", config.shutdown_delay_ms));
+  }
+  if (const char* v = std::getenv("DOB_KEEP_ALIVE_REQUESTS")) {
+    DOB_RETURN_IF_ERROR(ParseInt(v, 1, 1000000, "DOB_KEEP_ALIVE_REQUESTS", config.keep_alive_requests));
   }
   std::vector<std::string> env_origins;
   if (const char* v = std::getenv("DOB_CORS_ORIGINS")) DOB_RETURN_IF_ERROR(AddOrigins(v, "DOB_CORS_ORIGINS", env_origins));
@@ -99,6 +105,8 @@ Status ApplyOperationsFlags(std::vector<std::string>& args, OperationsConfig& co
       {"--max-inflight", [&](const std::string& v) { return ParseInt(v, 1, 100000, "--max-inflight", config.max_inflight); }},
       {"--shutdown-delay-ms",
        [&](const std::string& v) { return ParseInt(v, 0, 600000, "--shutdown-delay-ms", config.shutdown_delay_ms); }},
+      {"--keep-alive-requests",
+       [&](const std::string& v) { return ParseInt(v, 1, 1000000, "--keep-alive-requests", config.keep_alive_requests); }},
       {"--cors-origin",
        [&](const std::string& v) {
          origins_by_flag = true;
@@ -132,7 +140,8 @@ std::string OperationsFlagsHelp() {
   return "  --max-inflight N      connections admitted at once, queued or served (default 64; beyond: 503 + Retry-After)\n"
          "  --cors-origin O       allow browser calls from origin O (repeatable or a comma list; \"*\" for any; default none)\n"
          "  --shutdown-delay-ms N on SIGTERM, answer /readyz 503 this long before closing the listener (default 0)\n"
-         "  Also DOB_MAX_INFLIGHT, DOB_CORS_ORIGINS, DOB_SHUTDOWN_DELAY_MS.\n";
+         "  --keep-alive-requests N  requests per keep-alive connection before it is closed (default 1000)\n"
+         "  Also DOB_MAX_INFLIGHT, DOB_CORS_ORIGINS, DOB_SHUTDOWN_DELAY_MS, DOB_KEEP_ALIVE_REQUESTS.\n";
 }
 
 std::string SanitizeRequestId(std::string_view header) {

@@ -47,12 +47,17 @@ struct OperationsConfig {
   // On SIGTERM: how long /readyz answers 503 while the server still serves, before the listener
   // closes and in-flight requests finish (give a load balancer time to notice). 0…600000.
   int shutdown_delay_ms = 0;
+  // Requests one keep-alive connection may send before the server closes it (1…1000000).
+  // cpp-httplib's own default is 5, which makes a busy client reconnect every 5 requests; a
+  // connection holds a worker thread while open, so with more connections than --threads a
+  // lower value shares the workers more evenly. An idle connection is closed after 5 s.
+  int keep_alive_requests = 1000;
   Status Validate() const;
 };
 
-// Applies DOB_MAX_INFLIGHT, DOB_CORS_ORIGINS (comma list) and DOB_SHUTDOWN_DELAY_MS, then
-// consumes --max-inflight N, --cors-origin O (repeatable, or a comma list) and
-// --shutdown-delay-ms N from `args` ("--name value" or "--name=value"), leaving the rest in
+// Applies DOB_MAX_INFLIGHT, DOB_CORS_ORIGINS (comma list), DOB_SHUTDOWN_DELAY_MS and
+// DOB_KEEP_ALIVE_REQUESTS, then consumes --max-inflight N, --cors-origin O (repeatable, or a
+// comma list), --shutdown-delay-ms N and --keep-alive-requests N from `args` ("--name value" or "--name=value"), leaving the rest in
 // order. InvalidArgument names a bad value (an origin must be "*" or http(s)://host[:port]).
 Status ApplyOperationsFlags(std::vector<std::string>& args, OperationsConfig& config);
 std::string OperationsFlagsHelp();  // text for --help

@@ -5,7 +5,11 @@
 #   taskset -c $SERVER_CPU dob-server --host 127.0.0.1 --port 0 --threads $SERVER_THREADS --quiet
 # (port 0: the kernel picks a free port, read back from the server's banner), then runs
 #   taskset -c $CLIENT_CPU wrk -t$WRK_THREADS -c$CONNECTIONS -d${DURATION}s --latency -s corpus.lua
-# cycling through the corpus as POST /v1/g-lower bodies. Reports:
+# cycling through the corpus as POST /v1/g-lower bodies. With SLOW_CONNECTIONS > 0 a second wrk
+# (same client CPU) keeps that many connections busy with the slow affine example
+# (examples/paper-affine.json, ~50 ms each) for the same time: the figures of the first wrk are
+# then those of fast requests sharing the server with slow ones (not starved?), and the slow
+# ones are reported on their own line. Reports:
 #   - throughput (requests/s) and latency p50/p90/p99/max (wrk's own histogram);
 #   - errors: non-200 responses (counted by corpus.lua) and socket errors;
 #   - server CPU time per request: utime+stime from /proc/PID/stat before and after the run,
@@ -19,7 +23,11 @@
 #
 # Environment (defaults):
 #   BUILD_DIR (<repo>/build)  DURATION (20 seconds)  CONNECTIONS (4)  WRK_THREADS (1)
-#   CORPUS_SIZE (1000)  SERVER_CPU (1)  CLIENT_CPU (0)  SERVER_THREADS (8: cpp-httplib holds a worker per keep-alive connection, so fewer threads than connections queue whole connections)
+#   CORPUS_SIZE (1000)  SERVER_CPU (1)  CLIENT_CPU (0)  SLOW_CONNECTIONS (0)
+#   SERVER_THREADS (the larger of 8 and CONNECTIONS + SLOW_CONNECTIONS: cpp-httplib holds a
+#   worker per keep-alive connection, so fewer threads than connections queue whole connections)
+#   WARMUP (5 seconds of the same load before the measured run, so that RSS "before" is a warm
+#   server's — thread caches and stacks in use — and growth during the run means a leak; 0 skips)
 #   HICCUP_SECONDS (3; 0 skips the check)  OUT_DIR (<repo>/tests/load/out, git-ignored: corpus,
 #   build/server logs, wrk output)
 # Exit status: 0 when every request answered 200 with no socket errors, 1 otherwise, 2 when the
@@ -34,8 +42,13 @@ CONNECTIONS=${CONNECTIONS:-4}
 WRK_THREADS=${WRK_THREADS:-1}
 CORPUS_SIZE=${CORPUS_SIZE:-1000}
 SERVER_CPU=${SERVER_CPU:-1}
-SERVER_THREADS=${SERVER_THREADS:-8}
+SLOW_CONNECTIONS=${SLOW_CONNECTIONS:-0}
+[[ $SLOW_CONNECTIONS =~ ^[0-9]+$ && $SLOW_CONNECTIONS -le 32 ]] || { echo "run_load: SLOW_CONNECTIONS must be 0..32" >&2; exit 2; }
+default_threads=$(( CONNECTIONS + SLOW_CONNECTIONS ))
+(( default_threads < 8 )) && default_threads=8
+SERVER_THREADS=${SERVER_THREADS:-$default_threads}
 HICCUP_SECONDS=${HICCUP_SECONDS:-3}
+WARMUP=${WARMUP:-5}
 CLIENT_CPU=${CLIENT_CPU:-0}
 OUT_DIR=${OUT_DIR:-$here/out}
 
@@ -46,6 +59,7 @@ for tool in wrk taskset curl cmake; do command -v "$tool" > /dev/null || die "$t
 [[ $WRK_THREADS =~ ^[0-9]+$ && $WRK_THREADS -ge 1 && $WRK_THREADS -le $CONNECTIONS ]] ||
   die "WRK_THREADS must be 1..CONNECTIONS"
 [[ $HICCUP_SECONDS =~ ^[0-9]+$ && $HICCUP_SECONDS -le 60 ]] || die "HICCUP_SECONDS must be 0..60"
+[[ $WARMUP =~ ^[0-9]+$ && $WARMUP -le 600 ]] || die "WARMUP must be 0..600 seconds"
 [[ $SERVER_THREADS =~ ^[0-9]+$ && $SERVER_THREADS -ge 1 && $SERVER_THREADS -le 64 ]] || die "SERVER_THREADS must be 1..64"
 
 # --- build (incremental; configures only a fresh build directory) -------------------------
@@ -137,6 +151,13 @@ runqueue_wait_ns() {
   echo "$total"
 }
 
+rss_cold=$(rss_kib)
+if (( WARMUP > 0 )); then
+  timeout --kill-after=5 $(( WARMUP + 30 )) \
+    taskset -c "$CLIENT_CPU" wrk -t"$WRK_THREADS" -c"$CONNECTIONS" -d"${WARMUP}s" --timeout 10s \
+    -s "$here/corpus.lua" "$base/v1/g-lower" -- "$corpus" > "$OUT_DIR/wrk-warmup.txt" 2>&1 ||
+    die "the warm-up wrk failed (see $OUT_DIR/wrk-warmup.txt)"
+fi
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 rss_before=$(rss_kib)
 wait_before=$(runqueue_wait_ns)
@@ -144,11 +165,23 @@ cpu_before=$(cpu_ticks)
 
 # --- load ----------------------------------------------------------------------------------
 wrk_out=$OUT_DIR/wrk.txt
+slow_out=$OUT_DIR/wrk-slow.txt
+slow_pid=""
+if (( SLOW_CONNECTIONS > 0 )); then
+  slow_corpus=$OUT_DIR/slow.ndjson
+  tr -d '\n' < "$root/examples/paper-affine.json" > "$slow_corpus" && echo >> "$slow_corpus"
+  timeout --kill-after=5 $(( DURATION + 30 )) \
+    taskset -c "$CLIENT_CPU" wrk -t1 -c"$SLOW_CONNECTIONS" -d"${DURATION}s" --timeout 10s --latency \
+    -s "$here/corpus.lua" "$base/v1/g-lower" -- "$slow_corpus" > "$slow_out" 2>&1 &
+  slow_pid=$!
+fi
 set +e
 timeout --kill-after=5 $(( DURATION + 30 )) \
   taskset -c "$CLIENT_CPU" wrk -t"$WRK_THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --timeout 10s --latency \
   -s "$here/corpus.lua" "$base/v1/g-lower" -- "$corpus" > "$wrk_out" 2>&1
 wrk_status=$?
+slow_status=0
+if [[ -n $slow_pid ]]; then wait "$slow_pid"; slow_status=$?; fi
 set -e
 
 cpu_after=$(cpu_ticks)
@@ -159,6 +192,12 @@ server_pid=""
 
 cat "$wrk_out"
 [[ $wrk_status -eq 0 ]] || die "wrk failed (exit $wrk_status)"
+[[ $slow_status -eq 0 ]] || die "the slow-request wrk failed (exit $slow_status; see $slow_out)"
+slow_summary=""; slow_bad=0
+if (( SLOW_CONNECTIONS > 0 )); then
+  slow_summary=$(grep '^corpus.lua: requests=' "$slow_out") || die "no summary line from the slow wrk"
+  slow_bad=$(( $(sed -n 's/.* non200=\([0-9]*\).*/\1/p' <<< "$slow_summary") + $(sed -n 's/.* timeout=\([0-9]*\).*/\1/p' <<< "$slow_summary") ))
+fi
 
 # --- report --------------------------------------------------------------------------------
 summary=$(grep '^corpus.lua: requests=' "$wrk_out") || die "no summary line from corpus.lua"
@@ -173,19 +212,25 @@ awk -v req="$requests" -v dur="$(field duration_us)" -v rps="$rps" \
     -v p50="$(field p50_us)" -v p90="$(field p90_us)" -v p99="$(field p99_us)" -v max="$(field max_us)" \
     -v non200="$non200" -v sock="$socket_errors" \
     -v ticks="$(( cpu_after - cpu_before ))" -v hz="$ticks_per_second" \
-    -v rss0="$rss_before" -v rss1="$rss_after" -v load="$load_before" \
+    -v rss0="$rss_before" -v rss1="$rss_after" -v rssc="$rss_cold" -v warm="$WARMUP" -v load="$load_before" \
     -v waited="$(( wait_after - wait_before ))" -v hiccup="$hiccup_report" -v scpu="$SERVER_CPU" \
-    -v conns="$CONNECTIONS" -v sthreads="$SERVER_THREADS" -v corpus_size="$CORPUS_SIZE" 'BEGIN {
+    -v conns="$CONNECTIONS" -v sthreads="$SERVER_THREADS" -v corpus_size="$CORPUS_SIZE" \
+    -v slowc="$SLOW_CONNECTIONS" -v slow="${slow_summary#corpus.lua: }" 'BEGIN {
   printf "\n=== dob-server load test: %d connections, %d server thread(s), %.1f s, corpus of %d requests ===\n", conns, sthreads, dur / 1e6, corpus_size
+  if (slowc > 0) {
+    n = split(slow, kv, " "); for (i = 1; i <= n; i++) { split(kv[i], p, "="); sv[p[1]] = p[2] }
+    printf "slow requests  %d connections of paper-affine.json alongside: %d answered (%.1f/s), p50 %.1f ms, p99 %.1f ms, %d non-200\n", slowc, sv["requests"], sv["requests"] / (sv["duration_us"] / 1e6), sv["p50_us"] / 1e3, sv["p99_us"] / 1e3, sv["non200"]
+    print  "               (the lines below are the fast interval requests only, except server CPU and RSS)"
+  }
   printf "requests       %d (%.1f req/s by wrk; %.1f by count/duration)\n", req, rps, req / (dur / 1e6)
   printf "latency        p50 %.3f ms   p90 %.3f ms   p99 %.3f ms   max %.3f ms\n", p50 / 1e3, p90 / 1e3, p99 / 1e3, max / 1e3
   printf "errors         %d non-200, %d socket errors\n", non200, sock
   printf "server CPU     %.2f s user+system = %.1f us per request (clock tick %.0f ms)\n", ticks / hz, ticks / hz / req * 1e6, 1000 / hz
-  printf "server RSS     %.1f MiB before, %.1f MiB after\n", rss0 / 1024, rss1 / 1024
+  printf "server RSS     %.1f MiB at start, %.1f MiB after %d s of warm-up (before), %.1f MiB after: %+.1f%% during the run\n", rssc / 1024, rss0 / 1024, warm, rss1 / 1024, (rss1 - rss0) * 100 / rss0
   printf "contention     server threads waited %.2f s for their CPU (%.1f%% of the run); load average before: %s\n", waited / 1e9, waited / 1e9 / (dur / 1e6) * 100, load
   if (sthreads > 1) print "               (with several server threads this includes them waiting for one another)"
   else if (waited / 1e9 > 0.05 * dur / 1e6) print "warning: other processes shared the server CPU; the figures understate the server"
   printf "CPU hiccups    before the run, on CPU %s: %s\n", scpu, hiccup
 }'
 
-(( non200 == 0 && socket_errors == 0 ))
+(( non200 == 0 && socket_errors == 0 && slow_bad == 0 ))

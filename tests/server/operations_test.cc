@@ -31,22 +31,27 @@ TEST(OperationsFlags, DefaultsFlagsAndEnvironment) {
   EXPECT_EQ(defaults.max_inflight, 64);
   EXPECT_TRUE(defaults.cors_origins.empty());
   EXPECT_EQ(defaults.shutdown_delay_ms, 0);
+  EXPECT_EQ(defaults.keep_alive_requests, 1000);
 
   std::vector<std::string> args = {"--port", "1", "--max-inflight", "3", "--cors-origin", "https://A.example",
-                                   "--cors-origin=http://b.example:8080, https://a.example", "--shutdown-delay-ms=250", "x"};
+                                   "--cors-origin=http://b.example:8080, https://a.example", "--shutdown-delay-ms=250",
+                                   "--keep-alive-requests=7", "x"};
   OperationsConfig c;
   ASSERT_TRUE(ApplyOperationsFlags(args, c).ok());
   EXPECT_EQ(args, (std::vector<std::string>{"--port", "1", "x"}));
   EXPECT_EQ(c.max_inflight, 3);
   EXPECT_EQ(c.shutdown_delay_ms, 250);
+  EXPECT_EQ(c.keep_alive_requests, 7);
   EXPECT_EQ(c.cors_origins, (std::vector<std::string>{"https://a.example", "http://b.example:8080"}));
 
   ScopedEnv inflight("DOB_MAX_INFLIGHT", "9");
   ScopedEnv origins("DOB_CORS_ORIGINS", "https://env.example,*");
+  ScopedEnv keep_alive("DOB_KEEP_ALIVE_REQUESTS", "20");
   std::vector<std::string> none;
   OperationsConfig e;
   ASSERT_TRUE(ApplyOperationsFlags(none, e).ok());
   EXPECT_EQ(e.max_inflight, 9);
+  EXPECT_EQ(e.keep_alive_requests, 20);
   EXPECT_EQ(e.cors_origins, (std::vector<std::string>{"https://env.example", "*"}));
   std::vector<std::string> flag = {"--cors-origin", "https://flag.example"};
   OperationsConfig f;
@@ -58,7 +63,7 @@ TEST(OperationsFlags, BadValuesAreNamed) {
   const std::vector<std::vector<std::string>> bad = {
       {"--max-inflight", "0"},         {"--max-inflight", "x"},          {"--max-inflight"},
       {"--cors-origin", "example.com"}, {"--cors-origin", "https://a/b"}, {"--cors-origin", "ftp://a"},
-      {"--shutdown-delay-ms", "-1"},
+      {"--shutdown-delay-ms", "-1"},   {"--keep-alive-requests", "0"},   {"--keep-alive-requests", "1000001"},
   };
   for (std::vector<std::string> args : bad) {
     OperationsConfig c;

@@ -556,5 +556,31 @@ TEST(UploadHttp, ChunkedBodyIs411) {
   EXPECT_EQ(after->status, 200);
 }
 
+// A keep-alive connection is closed after --keep-alive-requests requests (cpp-httplib's own
+// default, 5, is replaced by 1000): with 3, the third answer says "Connection: close" and the
+// server closes; with the default, ten requests share one connection.
+TEST(KeepAliveHttp, ConnectionClosedAfterItsRequests) {
+  const auto run = [](int keep_alive, int requests) {
+    HttpServerOptions options = TestServer::Quiet();
+    if (keep_alive > 0) options.operations.keep_alive_requests = keep_alive;
+    TestServer ts(options);
+    RawConnection raw(ts.port());
+    EXPECT_TRUE(raw.connected());
+    std::vector<bool> closes;
+    for (int i = 0; i < requests; ++i) {
+      if (!raw.Send("GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")) break;
+      const std::string answer = raw.ReadUntil([](const std::string& r) {
+        const std::size_t head = r.find("\r\n\r\n");
+        return head != std::string::npos && r.find('}', head) != std::string::npos;
+      });
+      if (answer.rfind("HTTP/1.1 200", 0) != 0) break;
+      closes.push_back(answer.find("Connection: close") != std::string::npos);
+    }
+    return closes;
+  };
+  EXPECT_EQ(run(3, 3), (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(run(0, 10), std::vector<bool>(10, false));
+}
+
 }  // namespace
 }  // namespace dob
