@@ -7,7 +7,7 @@
 #   taskset -c $CLIENT_CPU wrk -t$WRK_THREADS -c$CONNECTIONS -d${DURATION}s --latency -s corpus.lua
 # cycling through the corpus as POST /v1/g-lower bodies. With SLOW_CONNECTIONS > 0 a second wrk
 # (same client CPU) keeps that many connections busy with the slow affine example
-# (examples/paper-affine.json, ~50 ms each) for the same time: the figures of the first wrk are
+# (examples/paper-affine.json, tens of ms each) for the same time: the figures of the first wrk are
 # then those of fast requests sharing the server with slow ones (not starved?), and the slow
 # ones are reported on their own line. Reports:
 #   - throughput (requests/s) and latency p50/p90/p99/max (wrk's own histogram);
