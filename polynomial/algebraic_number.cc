@@ -24,6 +24,29 @@ AlgebraicNumber::AlgebraicNumber(Polynomial polynomial, Rational lower, Rational
   assert(lower_ < upper_ && sign_at_lower_ != 0 && SignAt(upper_) == -sign_at_lower_);
 }
 
+AlgebraicNumber AlgebraicNumber::FromIntegerPolynomial(std::vector<Integer> a, Rational lower, Rational upper) {
+  assert(a.size() >= 2 && a.back() != 0 && lower < upper);
+  Integer content = 0;
+  for (const auto& c : a) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), c.get_mpz_t());
+  if (a.back() < 0) content = -content;
+  if (content != 1) {
+    for (auto& c : a) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), content.get_mpz_t());
+  }
+  AlgebraicNumber x;
+  x.integer_coefficients_ = std::move(a);
+  x.lower_ = std::move(lower);
+  x.upper_ = std::move(upper);
+  x.sign_at_lower_ = x.SignAt(x.lower_);
+  if (x.sign_at_lower_ == 0) return AlgebraicNumber(x.lower_);
+  if (x.SignAt(x.upper_) == 0) return AlgebraicNumber(x.upper_);
+  assert(x.SignAt(x.upper_) == -x.sign_at_lower_);
+  std::vector<Rational> rational;
+  rational.reserve(x.integer_coefficients_.size());
+  for (const auto& c : x.integer_coefficients_) rational.emplace_back(c);
+  x.polynomial_ = Polynomial(std::move(rational));
+  return x;
+}
+
 namespace {
 
 // Σ a_i·p^i·q^(n−i) for x = p/q: the value at x times q^n (q > 0), by homogeneous Horner.

@@ -21,6 +21,11 @@ class AlgebraicNumber {
   // Requires the invariant above for an irrational root (checked by assertion): `polynomial`
   // square-free, exactly one root strictly inside (lower, upper), none at the endpoints.
   AlgebraicNumber(Polynomial polynomial, Rational lower, Rational upper);
+  // The same from integer coefficients (ascending) of a square-free polynomial with exactly one
+  // root in [lower, upper] (lower < upper): made primitive with a positive leading coefficient
+  // here, without rational arithmetic; an endpoint that is the root gives the rational number.
+  // For root isolation, which has integer polynomials at hand.
+  static AlgebraicNumber FromIntegerPolynomial(std::vector<Integer> ascending, Rational lower, Rational upper);
 
   bool is_rational() const { return lower_ == upper_; }
   const Polynomial& defining_polynomial() const { return polynomial_; }

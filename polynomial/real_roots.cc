@@ -32,20 +32,15 @@ KPolynomial ToKernel(const Polynomial& p) {
 
 Rational FromBound(const KBound& b) { return Rational(b.mpq()); }
 
-Polynomial FromKernel(const KPolynomial& p) {
-  std::vector<Rational> a;
-  for (int k = 0; k <= p.degree(); ++k) a.emplace_back(Integer(p[k].mpz()));
-  return Polynomial(std::move(a));
-}
-
 AlgebraicNumber FromKernel(const KReal& r) {
   Rational lower = FromBound(r.low()), upper = FromBound(r.high());
   if (lower == upper) return AlgebraicNumber(lower);
   // The kernel's defining polynomial comes from its square-free factorisation.
-  Polynomial p = FromKernel(r.polynomial());
-  if (p.Evaluate(lower) == 0) return AlgebraicNumber(lower);
-  if (p.Evaluate(upper) == 0) return AlgebraicNumber(upper);
-  return AlgebraicNumber(std::move(p), std::move(lower), std::move(upper));
+  const KPolynomial& p = r.polynomial();
+  std::vector<Integer> a;
+  a.reserve(static_cast<std::size_t>(p.degree()) + 1);
+  for (int k = 0; k <= p.degree(); ++k) a.emplace_back(p[k].mpz());
+  return AlgebraicNumber::FromIntegerPolynomial(std::move(a), std::move(lower), std::move(upper));
 }
 
 KReal ToKernel(const AlgebraicNumber& x) {
@@ -94,36 +89,41 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& po
     };
     std::vector<Found> found;
     const KReal zero(0);
-    // Conditions repeat across Kharitonov polynomials: isolate each distinct primitive polynomial once.
-    std::vector<std::pair<Polynomial, std::vector<KReal>>> solved;
+    // Conditions repeat across Kharitonov polynomials: isolate each distinct primitive polynomial
+    // once. Keyed by its primitive integer coefficients (computed once: dedup, cache, kernel).
+    std::vector<std::pair<std::vector<Integer>, std::vector<KReal>>> solved;
     for (std::size_t i = 0; i < polynomials.size(); ++i) {
       if (polynomials[i].degree() < 1) continue;
       // Descartes' rule of signs: no sign change in the coefficients, no positive root. Most
       // leading-coefficient and constant-term conditions (and many determinants) end here.
       if (SignVariations(polynomials[i]) == 0) continue;
-      Polynomial primitive = PrimitivePart(WithoutRootAtZero(polynomials[i]));
-      auto same = std::find_if(solved.begin(), solved.end(), [&](const auto& s) { return s.first == primitive; });
+      std::vector<Integer> key = PrimitiveIntegerCoefficients(WithoutRootAtZero(polynomials[i]));
+      auto same = std::find_if(solved.begin(), solved.end(), [&](const auto& s) { return s.first == key; });
       if (same == solved.end() && cache != nullptr) {
-        auto hit = cache->impl().positive_roots.find(PrimitiveIntegerCoefficients(primitive));
+        auto hit = cache->impl().positive_roots.find(key);
         if (hit != cache->impl().positive_roots.end()) {
-          solved.emplace_back(std::move(primitive), hit->second);
+          solved.emplace_back(std::move(key), hit->second);
           same = std::prev(solved.end());
         }
       }
       if (same == solved.end()) {
         std::vector<KReal> roots, positive;
-        if (primitive.degree() == 1) {
+        if (key.size() == 2) {
           // c1·g + c0: the root is the rational −c0/c1; no isolation needed.
-          Rational root = -primitive.coefficient(0) / primitive.coefficient(1);
+          Rational root(-key[0], key[1]);
+          root.canonicalize();
           if (root > 0) positive.emplace_back(KBound(root.get_mpq_t()));
         } else {
-          solve(ToKernel(primitive), false, std::back_inserter(roots));
+          std::vector<CGAL::Gmpz> c;
+          c.reserve(key.size());
+          for (const auto& n : key) c.emplace_back(n.get_mpz_t());
+          solve(KPolynomial(c.begin(), c.end()), false, std::back_inserter(roots));
         }
         for (auto& r : roots) {
           if (compare(r, zero) == CGAL::LARGER) positive.push_back(r);
         }
-        if (cache != nullptr) cache->impl().positive_roots.emplace(PrimitiveIntegerCoefficients(primitive), positive);
-        solved.emplace_back(std::move(primitive), std::move(positive));
+        if (cache != nullptr) cache->impl().positive_roots.emplace(key, positive);
+        solved.emplace_back(std::move(key), std::move(positive));
         same = std::prev(solved.end());
       }
       for (const auto& r : same->second) found.push_back({r, static_cast<int>(i)});

@@ -63,6 +63,21 @@ TEST(RealRootsTest, PositiveRootSetMergesAndSamples) {
   EXPECT_GT(set->gap_samples[2] * set->gap_samples[2], 2);
 }
 
+// From integer coefficients: content and sign are normalised (−4 + 2x² becomes x² − 2), and a
+// root at an endpoint gives the rational number.
+TEST(AlgebraicNumberTest, FromIntegerPolynomial) {
+  const AlgebraicNumber sqrt2 = AlgebraicNumber::FromIntegerPolynomial({4, 0, -2}, 1, 2);
+  EXPECT_FALSE(sqrt2.is_rational());
+  EXPECT_EQ(sqrt2.defining_polynomial(), Polynomial({-2, 0, 1}));
+  EXPECT_EQ(sqrt2.ToDecimal(12), "1.414213562373");
+  const AlgebraicNumber two = AlgebraicNumber::FromIntegerPolynomial({-4, 0, 1}, 2, 3);
+  EXPECT_TRUE(two.is_rational());
+  EXPECT_EQ(two.lower(), 2);
+  const AlgebraicNumber also_two = AlgebraicNumber::FromIntegerPolynomial({-4, 0, 1}, 1, 2);
+  EXPECT_TRUE(also_two.is_rational());
+  EXPECT_EQ(also_two.upper(), 2);
+}
+
 TEST(AlgebraicNumberTest, CompareSignAndDecimals) {
   StatusOr<std::vector<AlgebraicNumber>> r = IsolateRealRoots(Polynomial({-2, 0, 1}));
   ASSERT_TRUE(r.ok());
