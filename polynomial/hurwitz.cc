@@ -71,28 +71,18 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
   return det;
 }
 
-Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
-  const int n = static_cast<int>(a.size()) - 1;
+std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& scaled, int k) {
+  const int n = static_cast<int>(scaled.size()) - 1;
   assert(k >= 1 && k <= n);
   int d = 0;
-  for (const auto& c : a) d = std::max(d, c.degree());
-  // All in integers (rational arithmetic spent most of its time in gcds): with L the lcm of every
-  // denominator, Δ_k(L·a) = L^k·Δ_k(a), an integer polynomial in g0 of degree ≤ k·d.
-  Integer lcm = 1;
-  for (const auto& c : a) {
-    for (const auto& x : c.coefficients()) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
-  }
-  std::vector<std::vector<Integer>> scaled(a.size());
-  for (std::size_t j = 0; j < a.size(); ++j) {
-    for (const auto& x : a[j].coefficients()) scaled[j].push_back(x.get_num() * (lcm / x.get_den()));
-  }
-  // Values f(x) = Δ_k(L·a)(x) at x = 0, 1, ..., N with N = k·d.
+  for (const auto& c : scaled) d = std::max(d, static_cast<int>(c.size()) - 1);
+  // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
   const int last = k * d;
   std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
-  std::vector<Integer> at(a.size());
+  std::vector<Integer> at(scaled.size());
   std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
   for (int x = 0; x <= last; ++x) {
-    for (std::size_t j = 0; j < a.size(); ++j) {
+    for (std::size_t j = 0; j < scaled.size(); ++j) {
       Integer& v = at[j];  // Horner, in place
       v = 0;
       for (auto c = scaled[j].rbegin(); c != scaled[j].rend(); ++c) {
@@ -130,10 +120,33 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
     next[0] += f[static_cast<std::size_t>(i)] * ratio;
     u = std::move(next);
   }
-  // Divide by N!·L^k (= ratio·L^k now) to get Δ_k(a) itself.
-  Integer scale;
+  while (u.size() > 1 && u.back() == 0) u.pop_back();
+  return u;  // N!·Δ_k, ascending
+}
+
+Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
+  assert(k >= 1 && k < static_cast<int>(a.size()));
+  int d = 0;
+  for (const auto& c : a) d = std::max(d, c.degree());
+  // All in integers (rational arithmetic spent most of its time in gcds): with L the lcm of every
+  // denominator, Δ_k(L·a) = L^k·Δ_k(a), an integer polynomial in g0 of degree ≤ k·d.
+  Integer lcm = 1;
+  for (const auto& c : a) {
+    for (const auto& x : c.coefficients()) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den_mpz_t());
+  }
+  std::vector<std::vector<Integer>> scaled(a.size());
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    for (const auto& x : a[j].coefficients()) scaled[j].push_back(x.get_num() * (lcm / x.get_den()));
+    // A zero coefficient polynomial has no entries; the degree d below counts from the others.
+  }
+  // Pad every coefficient to degree d so that N = k·d matches the rational degree bound.
+  for (auto& c : scaled) c.resize(static_cast<std::size_t>(d) + 1);
+  std::vector<Integer> u = ScaledHurwitzDeterminant(scaled, k);
+  // Divide by N!·L^k to get Δ_k(a) itself.
+  Integer scale, factorial = 1;
   mpz_pow_ui(scale.get_mpz_t(), lcm.get_mpz_t(), static_cast<unsigned long>(k));
-  scale *= ratio;
+  mpz_fac_ui(factorial.get_mpz_t(), static_cast<unsigned long>(k * d));
+  scale *= factorial;
   std::vector<Rational> out;
   out.reserve(u.size());
   for (auto& c : u) {

@@ -28,6 +28,11 @@ Rational HurwitzDeterminant(const std::vector<Rational>& ascending, int k);
 // (d = the largest coefficient degree) and interpolation. Cost O(k·d · k^3).
 Polynomial HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k);
 
+// The same for integer coefficient polynomials (each ascending in g0): N!·Δ_k with N = k·d, d the
+// longest coefficient's degree — a positive multiple, all its roots and signs Δ_k's, without
+// any rational arithmetic. For callers that only need where Δ_k vanishes.
+std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& ascending, int k);
+
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with
 // the Routh array (a zero in its first column means "not Hurwitz"). Degree 0 (a non-zero
 // constant) counts as Hurwitz: it has no roots. Cost O(n^2) rational operations.

@@ -28,6 +28,13 @@ bool AllKharitonovHurwitz(const std::vector<AffineCoefficient>& form, const std:
 // homogeneously at g0 = p/q (value·q^D, D the largest degree, the same positive scale for every
 // coefficient, so the roots in s are unchanged) and runs the integer Routh test — no rational
 // arithmetic at all.
+Polynomial FromIntegers(const std::vector<Integer>& ascending) {
+  std::vector<Rational> a;
+  a.reserve(ascending.size());
+  for (const auto& c : ascending) a.emplace_back(c);
+  return Polynomial(std::move(a));
+}
+
 class IntegerHull {
  public:
   explicit IntegerHull(const CoefficientBoundsInG0& bounds) {
@@ -49,6 +56,15 @@ class IntegerHull {
     };
     lo_ = scale(bounds.lo);
     hi_ = scale(bounds.hi);
+  }
+
+  // Kharitonov polynomial `label` with integer coefficient polynomials in g0 (the hull's scale).
+  std::vector<std::vector<Integer>> Kharitonov(KharitonovLabel label) const {
+    std::vector<std::vector<Integer>> lo = lo_, hi = hi_;
+    for (auto* side : {&lo, &hi}) {
+      for (auto& c : *side) c.resize(static_cast<std::size_t>(degree_) + 1);  // one length for all
+    }
+    return KharitonovPolynomial(lo, hi, label);
   }
 
   bool AllKharitonovHurwitz(const Rational& g0) const {
@@ -128,7 +144,13 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
       };
       add(BoundaryCondition::Kind::kConstantTerm, 0, k.front());
       if (n >= 1) add(BoundaryCondition::Kind::kLeadingCoefficient, n, k.back());
-      if (n >= 2) add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1, HurwitzDeterminant(k, n - 1));
+      if (n >= 2) {
+        // One piece (the usual case): a positive multiple of Δ_{n−1} from the hull's integer
+        // form — its roots are all the sweep needs — without rational arithmetic.
+        add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1,
+            single_piece ? FromIntegers(ScaledHurwitzDeterminant(single_piece->Kharitonov(label), n - 1))
+                         : HurwitzDeterminant(k, n - 1));
+      }
     }
     DOB_RETURN_IF_ERROR(deadline.Check("the Hurwitz determinants"));
   }

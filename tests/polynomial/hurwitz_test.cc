@@ -81,6 +81,18 @@ TEST(HurwitzDeterminantTest, RationalCoefficientsOfHigherDegree) {
   }
 }
 
+// The integer form is N!·Δ_k (N = k·d): the paper's inner Kharitonov polynomial again, d = 1,
+// k = 2: 2!·4(2g² − 31g + 9).
+TEST(HurwitzDeterminantTest, ScaledIntegerForm) {
+  const std::vector<std::vector<Integer>> a = {{0, 20}, {12, 8}, {3, 1}, {8, 0}};
+  EXPECT_EQ(ScaledHurwitzDeterminant(a, 2), (std::vector<Integer>{72, -248, 16}));
+  const std::vector<Polynomial> rational = {Polynomial({0, 20}), Polynomial({12, 8}), Polynomial({3, 1}), Polynomial({8})};
+  const std::vector<Integer> d3 = ScaledHurwitzDeterminant(a, 3);  // 3! · Δ3
+  const Polynomial expected = HurwitzDeterminant(rational, 3) * Rational(6);
+  ASSERT_EQ(static_cast<int>(d3.size()) - 1, expected.degree());
+  for (int i = 0; i <= expected.degree(); ++i) EXPECT_EQ(Rational(d3[static_cast<std::size_t>(i)]), expected.coefficient(i));
+}
+
 TEST(IsHurwitzTest, KnownRootSets) {
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -1, -1, -1, -1})));          // (s+1)^5
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -2, -3})));
