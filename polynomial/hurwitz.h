@@ -34,8 +34,9 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k);
 std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& ascending, int k);
 
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with
-// the Routh array (a zero in its first column means "not Hurwitz"). Degree 0 (a non-zero
-// constant) counts as Hurwitz: it has no roots. Cost O(n^2) rational operations.
+// the Routh array (a zero in its first column means "not Hurwitz"), fraction-free in integers
+// (each row scaled by the previous Hurwitz minor, so divisions are exact). Degree 0 (a non-zero
+// constant) counts as Hurwitz: it has no roots. Cost O(n^2) integer operations.
 bool IsHurwitz(const std::vector<Rational>& ascending);
 // The same test for integer coefficients (no scaling needed), e.g. a family member evaluated
 // homogeneously at a rational point. Cost O(n^2) integer operations of growing size.

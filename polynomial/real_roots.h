@@ -42,8 +42,10 @@ class RootIsolationCache {
 
 // Isolates every positive real root of every input. Zero polynomials and constants contribute
 // no roots (a zero polynomial is the caller's business: it vanishes everywhere). Fails only on
-// an internal library fault (InternalError). Cost: CGAL's Descartes/Bitstream isolation per
-// input plus O(r log r) exact comparisons for r roots.
+// an internal library fault (InternalError). Cost: CGAL's Descartes isolation per distinct
+// input (one whose coefficients never change sign has no positive root and is skipped: Descartes'
+// rule of signs) plus O(r log r) exact comparisons for r roots. Gap samples are the simplest
+// rationals between disjoint isolating intervals (short numbers make the callers' tests cheap).
 // `cache` (optional) is consulted and filled.
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials,
                                                RootIsolationCache* cache = nullptr);
