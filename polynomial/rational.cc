@@ -93,23 +93,28 @@ StatusOr<Rational> ParseRational(std::string_view text, const RationalParseLimit
   return Rational(numerator / denominator);
 }
 
-double ToDouble(const Rational& q) {
+namespace {
+
+// The nearest double to what `set` puts into a 53-bit MPFR number (rounding to nearest once).
+template <class Set>
+double NearestDouble(const Set& set) {
   mpfr_t x;
   mpfr_init2(x, 53);
-  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
-  double d = mpfr_get_d(x, MPFR_RNDN);
+  set(x);
+  const double d = mpfr_get_d(x, MPFR_RNDN);
   mpfr_clear(x);
   return d;
 }
 
+}  // namespace
+
+double ToDouble(const Rational& q) {
+  return NearestDouble([&](mpfr_t x) { mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN); });
+}
+
 double ToDouble(const Integer& n) {
   if (n.fits_slong_p() && std::abs(n.get_si()) < (1L << 53)) return static_cast<double>(n.get_si());  // exact
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_z(x, n.get_mpz_t(), MPFR_RNDN);
-  double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return d;
+  return NearestDouble([&](mpfr_t x) { mpfr_set_z(x, n.get_mpz_t(), MPFR_RNDN); });
 }
 
 std::string ToString(const Rational& q) { return q.get_str(10); }

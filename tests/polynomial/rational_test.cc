@@ -65,6 +65,11 @@ TEST(ToDoubleTest, RoundsToNearest) {
   EXPECT_EQ(ToDouble(Rational(2, 3)), 2.0 / 3.0);
   EXPECT_EQ(ToDouble(Rational(1, 10)), 0.1);
   EXPECT_EQ(ToDouble(Rational(-7, 3)), -7.0 / 3.0);
+  // Integers: exact below 2^53, nearest (ties to even) above: 2^53 + 1 → 2^53, 2^53 + 3 → 2^53 + 4.
+  EXPECT_EQ(ToDouble(Integer(-123456789)), -123456789.0);
+  EXPECT_EQ(ToDouble(Integer("9007199254740993")), 9007199254740992.0);
+  EXPECT_EQ(ToDouble(Integer("9007199254740995")), 9007199254740996.0);
+  EXPECT_EQ(ToDouble(Integer("-1000000000000000000000")), -1e21);
 }
 
 TEST(ToDecimalTest, Rounding) {
