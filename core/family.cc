@@ -50,7 +50,7 @@ FamilyStructure ClassifyStructure(const PolynomialFamily& family) {
   return FamilyStructure::kInterval;
 }
 
-CommonFactorSplit SplitCommonFactor(const PolynomialFamily& family) {
+CommonFactorSplit SplitCommonFactor(PolynomialFamily family) {
   // Group the terms by their (g0, q) exponents: each group is a polynomial in s.
   std::map<MultiPolynomial::Exponents, std::vector<Rational>> ascending;
   const std::size_t n = family.coefficients.size();
@@ -67,17 +67,26 @@ CommonFactorSplit SplitCommonFactor(const PolynomialFamily& family) {
     keys.push_back(e);
     groups.emplace_back(std::move(a));
   }
-  if (groups.empty()) return {Polynomial::Constant(1), family};
+  if (groups.empty()) return {Polynomial::Constant(1), std::move(family)};
   // Candidate: gcd(G_0, Σ c_i·G_i) for fixed small multipliers c_i. The true gcd divides it, so
   // a constant candidate proves there is no common factor with one gcd over Q (the costly part);
   // otherwise every group is divided (the quotients are needed anyway) and, should one not be
   // divisible, the gcd is taken with it and the divisions start again.
-  Polynomial combination;
-  for (std::size_t i = 0; i < groups.size(); ++i) combination += groups[i] * Rational(static_cast<long>(2 * i + 1 + (i * i) % 7));
-  Polynomial factor = Gcd(groups.front(), combination);
+  std::vector<Rational> combined(n);
+  Rational term;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const long multiplier = static_cast<long>(2 * i + 1 + (i * i) % 7);
+    const std::vector<Rational>& g = groups[i].coefficients();
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (g[k] == 0) continue;
+      term = g[k] * multiplier;
+      combined[k] += term;
+    }
+  }
+  Polynomial factor = Gcd(groups.front(), Polynomial(std::move(combined)));
   std::vector<Polynomial> quotients(groups.size());
   for (std::size_t i = 0; i < groups.size();) {
-    if (factor.degree() < 1) return {Polynomial::Constant(1), family};
+    if (factor.degree() < 1) return {Polynomial::Constant(1), std::move(family)};
     PolynomialDivision d = DivideWithRemainder(groups[i], factor);
     if (!d.remainder.is_zero()) {
       factor = Gcd(factor, groups[i]);

@@ -57,7 +57,7 @@ struct CommonFactorSplit {
   Polynomial factor;  // monic, in s
   PolynomialFamily rest;
 };
-CommonFactorSplit SplitCommonFactor(const PolynomialFamily& family);
+CommonFactorSplit SplitCommonFactor(PolynomialFamily family);  // by value: without a factor it comes back as is
 
 // Coefficient k of an affine family as c_k(g0) + Σ_j m_kj(g0)·q_j.
 struct AffineCoefficient {

@@ -75,10 +75,18 @@ MultiPolynomial operator*(const MultiPolynomial& a, const MultiPolynomial& b) {
   assert(a.num_variables_ == b.num_variables_);
   MultiPolynomial p(a.num_variables_);
   MultiPolynomial::Exponents e(static_cast<std::size_t>(a.num_variables_));
+  Rational product;  // one temporary for the whole product, updated in place
   for (const auto& [ea, ca] : a.terms_) {
     for (const auto& [eb, cb] : b.terms_) {
       for (std::size_t i = 0; i < e.size(); ++i) e[i] = ea[i] + eb[i];
-      p.AddTerm(e, ca * cb);
+      auto [it, inserted] = p.terms_.try_emplace(e);
+      if (inserted) {
+        mpq_mul(it->second.get_mpq_t(), ca.get_mpq_t(), cb.get_mpq_t());
+      } else {
+        mpq_mul(product.get_mpq_t(), ca.get_mpq_t(), cb.get_mpq_t());
+        mpq_add(it->second.get_mpq_t(), it->second.get_mpq_t(), product.get_mpq_t());
+        if (it->second == 0) p.terms_.erase(it);
+      }
     }
   }
   return p;

@@ -19,7 +19,8 @@ std::string Quote(std::string_view text) {
 // Parses an unsigned-or-signed decimal with optional exponent. `text` is already trimmed.
 StatusOr<Rational> ParseDecimal(std::string_view text, std::string_view whole,
                                 const RationalParseLimits& limits) {
-  const std::string expected =
+  // Built only for an error (this runs for every number of every request).
+  static constexpr const char* expected =
       " is not a number: expected a decimal such as 12, -0.25 or 3e-2, or a fraction such as 1/5";
   std::size_t i = 0;
   bool negative = false;
@@ -120,20 +121,26 @@ double ToDouble(const Integer& n) {
 std::string ToString(const Rational& q) { return q.get_str(10); }
 
 std::string ToDecimal(const Rational& q, int digits, DecimalRounding rounding) {
-  Integer scale;
-  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  Rational scaled = q * scale;
+  // q·10^digits = num·10^digits / den, rounded in integers (no gcd: q is in lowest terms, den > 0).
+  Integer scaled;
+  mpz_ui_pow_ui(scaled.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  scaled *= q.get_num();
+  const Integer& den = q.get_den();
   Integer n;
   switch (rounding) {
     case DecimalRounding::kFloor:
-      mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+      mpz_fdiv_q(n.get_mpz_t(), scaled.get_mpz_t(), den.get_mpz_t());
       break;
     case DecimalRounding::kCeil:
-      mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+      mpz_cdiv_q(n.get_mpz_t(), scaled.get_mpz_t(), den.get_mpz_t());
       break;
-    case DecimalRounding::kNearest: {
-      Rational shifted = abs(scaled) + Rational(1, 2);
-      mpz_fdiv_q(n.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
+    case DecimalRounding::kNearest: {  // floor(|x| + 1/2) = floor((2|num·10^d| + den) / (2·den)), signed back
+      Integer twice = abs(scaled);
+      mpz_mul_2exp(twice.get_mpz_t(), twice.get_mpz_t(), 1);
+      twice += den;
+      Integer twice_den = den;
+      mpz_mul_2exp(twice_den.get_mpz_t(), twice_den.get_mpz_t(), 1);
+      mpz_fdiv_q(n.get_mpz_t(), twice.get_mpz_t(), twice_den.get_mpz_t());
       if (scaled < 0) n = -n;
       break;
     }

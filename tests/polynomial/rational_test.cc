@@ -80,6 +80,9 @@ TEST(ToDecimalTest, Rounding) {
   EXPECT_EQ(ToDecimal(Rational(5), 2), "5.00");
   EXPECT_EQ(ToDecimal(Rational(1, 200), 2), "0.01");
   EXPECT_EQ(ToDecimal(Rational(7, 2), 0), "4");
+  EXPECT_EQ(ToDecimal(Rational(-1, 200), 2), "-0.01");  // halves round away from zero
+  EXPECT_EQ(ToDecimal(Rational(-7, 2), 0), "-4");
+  EXPECT_EQ(ToDecimal(MakeRational(1234567, 1000), 2), "1234.57");
   EXPECT_EQ(ToString(Rational(-6) / 4), "-3/2");
 }
 
