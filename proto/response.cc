@@ -52,6 +52,14 @@ json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
   return out;
 }
 
+// An object with room for `keys` members: ordered_json keeps them in a vector, which would
+// otherwise grow (and move every member) several times per object.
+json ObjectFor(std::size_t keys) {
+  json out = json::object();
+  out.get_ref<json::object_t&>().reserve(keys);
+  return out;
+}
+
 // Builds one response. The same endpoint appears several times (g_lower, its loop, the
 // stable sets), so each number's forms are computed once per response.
 class ResponseWriter {
@@ -64,7 +72,7 @@ class ResponseWriter {
   json StableSetJson(const StableSetInG0& set) {
     json out = json::array();
     for (const auto& iv : set.intervals) {
-      json e;
+      json e = ObjectFor(4);
       Forms from = ExactForms(iv.from.value);
       std::optional<Forms> to;
       if (iv.to) to = ExactForms(iv.to->value);
@@ -126,7 +134,7 @@ json FrequencyJson(const Margin& m) {
 }
 
 json ResponseWriter::LoopJson(const LoopAnalysis& l) {
-  json out;
+  json out = ObjectFor(20);
   if (l.numeric) {
     const NumericBound& n = *l.numeric;
     out["g_lower"] = n.g_lower ? json(*n.g_lower) : json(nullptr);
@@ -254,7 +262,7 @@ json PlotsJson(const AnalysisResult& r, const PlotData& p) {
 
 std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* plots) {
   ResponseWriter writer;
-  json out;
+  json out = ObjectFor(16);
   if (r.inner.method == Method::kNumeric) {
     out["g_lower"] = r.numeric_g_lower ? json(*r.numeric_g_lower) : json(nullptr);
     out["g_lower_exact"] = nullptr;

@@ -32,7 +32,8 @@ struct ExactForms {
 inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumber* refined = nullptr) {
   AlgebraicNumber x = number;
   x.RefineToWidth(Rational(1, Integer("100000000000000000000000000000000")));
-  Json out;
+  Json out = Json::object();
+  out.get_ref<Json::object_t&>().reserve(4);  // members live in a vector: no regrowth
   Json coefficients = Json::array();
   std::vector<Integer> c = PrimitiveIntegerCoefficients(x.defining_polynomial());
   for (auto it = c.rbegin(); it != c.rend(); ++it) coefficients.push_back(IntegerJson(*it));
