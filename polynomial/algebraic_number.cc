@@ -40,10 +40,7 @@ AlgebraicNumber AlgebraicNumber::FromIntegerPolynomial(std::vector<Integer> a, R
   if (x.sign_at_lower_ == 0) return AlgebraicNumber(x.lower_);
   if (x.SignAt(x.upper_) == 0) return AlgebraicNumber(x.upper_);
   assert(x.SignAt(x.upper_) == -x.sign_at_lower_);
-  std::vector<Rational> rational;
-  rational.reserve(x.integer_coefficients_.size());
-  for (const auto& c : x.integer_coefficients_) rational.emplace_back(c);
-  x.polynomial_ = Polynomial(std::move(rational));
+  x.polynomial_ = FromIntegerCoefficients(x.integer_coefficients_);
   return x;
 }
 

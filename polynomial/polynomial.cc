@@ -178,9 +178,12 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
   return out;
 }
 
-Polynomial PrimitivePart(const Polynomial& p) {
+Polynomial PrimitivePart(const Polynomial& p) { return FromIntegerCoefficients(PrimitiveIntegerCoefficients(p)); }
+
+Polynomial FromIntegerCoefficients(const std::vector<Integer>& ascending) {
   std::vector<Rational> a;
-  for (const auto& n : PrimitiveIntegerCoefficients(p)) a.emplace_back(n);
+  a.reserve(ascending.size());
+  for (const auto& n : ascending) a.emplace_back(n);
   return Polynomial(std::move(a));
 }
 

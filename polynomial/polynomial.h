@@ -86,4 +86,7 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p);
 // Same as a Polynomial with those integer coefficients.
 Polynomial PrimitivePart(const Polynomial& p);
 
+// The polynomial with these integer coefficients (ascending).
+Polynomial FromIntegerCoefficients(const std::vector<Integer>& ascending);
+
 }  // namespace dob

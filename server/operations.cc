@@ -232,26 +232,22 @@ std::string ServiceMetrics::RenderPrometheus(const ServiceGauges& g) const {
     out += "dob_request_duration_seconds_sum{" + label + "} " + FormatDouble(h.sum) + "\n";
     out += "dob_request_duration_seconds_count{" + label + "} " + std::to_string(h.count) + "\n";
   }
-  out += "# HELP dob_inflight_requests Requests being read, analysed or written.\n";
-  out += "# TYPE dob_inflight_requests gauge\n";
-  out += "dob_inflight_requests " + std::to_string(g.inflight_requests) + "\n";
-  out += "# HELP dob_admitted_connections Connections admitted (waiting for a worker or being served); at most --max-inflight.\n";
-  out += "# TYPE dob_admitted_connections gauge\n";
-  out += "dob_admitted_connections " + std::to_string(g.admitted_connections) + "\n";
-  out += "# HELP dob_queued_connections Admitted connections waiting for a worker thread.\n";
-  out += "# TYPE dob_queued_connections gauge\n";
-  out += "dob_queued_connections " + std::to_string(g.queued_connections) + "\n";
-  out += "# HELP dob_rejected_connections_total Connections beyond --max-inflight, answered 503.\n";
-  out += "# TYPE dob_rejected_connections_total counter\n";
-  out += "dob_rejected_connections_total " + std::to_string(g.rejected_connections) + "\n";
+  const auto single = [&out](const char* name, const char* type, const char* help, long long value) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " +
+           std::to_string(value) + "\n";
+  };
+  single("dob_inflight_requests", "gauge", "Requests being read, analysed or written.", g.inflight_requests);
+  single("dob_admitted_connections", "gauge",
+         "Connections admitted (waiting for a worker or being served); at most --max-inflight.", g.admitted_connections);
+  single("dob_queued_connections", "gauge", "Admitted connections waiting for a worker thread.", g.queued_connections);
+  single("dob_rejected_connections_total", "counter", "Connections beyond --max-inflight, answered 503.",
+         g.rejected_connections);
   out += "# HELP dob_batch_lines_total Lines of POST /v1/batch, by outcome (skipped: the client left first).\n";
   out += "# TYPE dob_batch_lines_total counter\n";
   out += "dob_batch_lines_total{outcome=\"result\"} " + std::to_string(batch_results_) + "\n";
   out += "dob_batch_lines_total{outcome=\"error\"} " + std::to_string(batch_errors_) + "\n";
   out += "dob_batch_lines_total{outcome=\"skipped\"} " + std::to_string(batch_skipped_) + "\n";
-  out += "# HELP dob_ready 1 while serving, 0 once shutdown has begun.\n";
-  out += "# TYPE dob_ready gauge\n";
-  out += std::string("dob_ready ") + (g.ready ? "1" : "0") + "\n";
+  single("dob_ready", "gauge", "1 while serving, 0 once shutdown has begun.", g.ready ? 1 : 0);
   return out;
 }
 

@@ -28,13 +28,6 @@ bool AllKharitonovHurwitz(const std::vector<AffineCoefficient>& form, const std:
 // homogeneously at g0 = p/q (value·q^D, D the largest degree, the same positive scale for every
 // coefficient, so the roots in s are unchanged) and runs the integer Routh test — no rational
 // arithmetic at all.
-Polynomial FromIntegers(const std::vector<Integer>& ascending) {
-  std::vector<Rational> a;
-  a.reserve(ascending.size());
-  for (const auto& c : ascending) a.emplace_back(c);
-  return Polynomial(std::move(a));
-}
-
 class IntegerHull {
  public:
   explicit IntegerHull(const CoefficientBoundsInG0& bounds) {
@@ -148,7 +141,7 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
         // One piece (the usual case): a positive multiple of Δ_{n−1} from the hull's integer
         // form — its roots are all the sweep needs — without rational arithmetic.
         add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1,
-            single_piece ? FromIntegers(ScaledHurwitzDeterminant(single_piece->Kharitonov(label), n - 1))
+            single_piece ? FromIntegerCoefficients(ScaledHurwitzDeterminant(single_piece->Kharitonov(label), n - 1))
                          : HurwitzDeterminant(k, n - 1));
       }
     }

@@ -14,6 +14,7 @@
 
 #include "polynomial/status.h"
 #include "proto/family_request.h"
+#include "proto/json_reader.h"
 #include "proto/request.h"
 #include "server/handlers.h"
 
@@ -68,6 +69,24 @@ inline void CheckDecodeStatus(const Status& status, std::string_view input) {
       Finding(std::string("decoder returned ") + StatusCodeName(status.code()) + ": " + status.message(), input);
   }
   if (!status.ok() && status.message().empty()) Finding("an error Status without a message", input);
+}
+
+// The text decoder and the parsed-tree decoder must agree: `from_text` is the text decoder's
+// answer, `from_tree(root)` decodes the tree ParseJson gives for the same body (under `json`).
+template <class Request, class FromTree>
+void CheckTextAndTreeAgree(std::string_view body, const StatusOr<Request>& from_text, const JsonLimits& json,
+                           const FromTree& from_tree) {
+  const StatusOr<JsonNode> root = ParseJson(body, json);
+  CheckDecodeStatus(root.status(), body);
+  if (root.ok()) {
+    const StatusOr<Request> again = from_tree(*root);
+    if (again.status().code() != from_text.status().code()) {
+      Finding("text and tree decoders disagree: " + from_text.status().message() + " vs " + again.status().message(),
+              body);
+    }
+  } else if (from_text.ok()) {
+    Finding("the decoder accepted text that ParseJson refuses: " + root.status().message(), body);
+  }
 }
 
 }  // namespace dob::fuzz

@@ -21,17 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dob::StatusOr<dob::FamilyRequest> request = dob::DecodeFamilyRequest(body, limits);
   dob::fuzz::CheckDecodeStatus(request.status(), body);
 
-  const dob::StatusOr<dob::JsonNode> root = dob::ParseJson(body, limits.decode.json);
-  if (root.ok()) {
-    const dob::StatusOr<dob::FamilyRequest> again = dob::DecodeFamilyRequest(*root, limits);
-    if (again.status().code() != request.status().code()) {
-      dob::fuzz::Finding("text and tree decoders disagree: " + request.status().message() + " vs " +
-                             again.status().message(),
-                         body);
-    }
-  } else if (request.ok()) {
-    dob::fuzz::Finding("the decoder accepted text that ParseJson refuses: " + root.status().message(), body);
-  }
+  dob::fuzz::CheckTextAndTreeAgree(body, request, limits.decode.json,
+                                   [&](const dob::JsonNode& root) { return dob::DecodeFamilyRequest(root, limits); });
   if (!request.ok()) return 0;
 
   const dob::FamilyProblem& p = request->problem;

@@ -16,18 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dob::StatusOr<dob::GLowerRequest> request = dob::DecodeGLowerRequest(body, limits);
   dob::fuzz::CheckDecodeStatus(request.status(), body);
 
-  const dob::StatusOr<dob::JsonNode> root = dob::ParseJson(body, limits.json);
-  dob::fuzz::CheckDecodeStatus(root.status(), body);
-  if (root.ok()) {
-    const dob::StatusOr<dob::GLowerRequest> again = dob::DecodeGLowerRequest(*root, limits);
-    if (again.status().code() != request.status().code()) {
-      dob::fuzz::Finding("text and tree decoders disagree: " + request.status().message() + " vs " +
-                             again.status().message(),
-                         body);
-    }
-  } else if (request.ok()) {
-    dob::fuzz::Finding("the decoder accepted text that ParseJson refuses: " + root.status().message(), body);
-  }
+  dob::fuzz::CheckTextAndTreeAgree(body, request, limits.json,
+                                   [&](const dob::JsonNode& root) { return dob::DecodeGLowerRequest(root, limits); });
   if (request.ok()) {
     // What the decoder promises beyond "ok": the analysis-option lists stay within their caps
     // is Analyze()'s check, but the interval coefficients it produced must be ordered.
