@@ -43,6 +43,7 @@ class IntegerHull {
       for (const auto& c : side) {
         std::vector<Integer> ints;
         for (const auto& x : c.coefficients()) ints.push_back(x.get_num() * (lcm / x.get_den()));
+        ints.resize(static_cast<std::size_t>(degree_) + 1);  // one length for all: D = degree_
         out.push_back(std::move(ints));
       }
       return out;
@@ -52,13 +53,7 @@ class IntegerHull {
   }
 
   // Kharitonov polynomial `label` with integer coefficient polynomials in g0 (the hull's scale).
-  std::vector<std::vector<Integer>> Kharitonov(KharitonovLabel label) const {
-    std::vector<std::vector<Integer>> lo = lo_, hi = hi_;
-    for (auto* side : {&lo, &hi}) {
-      for (auto& c : *side) c.resize(static_cast<std::size_t>(degree_) + 1);  // one length for all
-    }
-    return KharitonovPolynomial(lo, hi, label);
-  }
+  std::vector<std::vector<Integer>> Kharitonov(KharitonovLabel label) const { return KharitonovPolynomial(lo_, hi_, label); }
 
   bool AllKharitonovHurwitz(const Rational& g0) const {
     const std::vector<Integer> lo = At(lo_, g0), hi = At(hi_, g0);
