@@ -134,7 +134,30 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   const long bits = BitsFor(target) + 8;
   std::vector<Integer> derivative;
   for (std::size_t i = 1; i < integer_coefficients_.size(); ++i) derivative.push_back(integer_coefficients_[i] * static_cast<long>(i));
-  Rational x = FloatingStart(integer_coefficients_, lower_, upper_).value_or((lower_ + upper_) / 2);
+  const std::optional<Rational> start = FloatingStart(integer_coefficients_, lower_, upper_);
+  if (start && sgn(*start) != 0) {
+    // A converged long-double Newton estimate of a simple root, rounded to a double, is within a
+    // few units of 2^-53 (relative) of it: when the width asked for is coarser than about 2^-48
+    // (relative), the dyadic bracket start ± 2^-k (2^-k <= width/4) is tried at once — two exact
+    // signs, no exact Newton steps. The sign certificate decides, as below.
+    int exponent = 0;
+    std::frexp(dob::ToDouble(*start), &exponent);  // |start| < 2^exponent
+    const long k = BitsFor(target);
+    if (k <= 50 - exponent) {
+      Rational step(1);
+      mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(k));
+      const Rational a = *start - step, b = *start + step;
+      if (a >= lower_ && b <= upper_) {
+        const int sa = SignAt(a), sb = SignAt(b);
+        if (sa == sign_at_lower_ && sb == -sign_at_lower_) {
+          lower_ = a;
+          upper_ = b;
+          return true;
+        }
+      }
+    }
+  }
+  Rational x = start.value_or((lower_ + upper_) / 2);
   if (x < lower_ || x > upper_) x = (lower_ + upper_) / 2;
   bool converged = false;
   for (int iteration = 0; iteration < 10 && !converged; ++iteration) {

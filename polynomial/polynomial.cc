@@ -178,6 +178,46 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
   return out;
 }
 
+bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>& b) {
+  using u64 = unsigned long long;
+  __extension__ typedef unsigned __int128 u128;  // a GCC/Clang extension, on every 64-bit target here
+  constexpr u64 kP = (1ULL << 61) - 1;
+  const auto mul = [](u64 x, u64 y) {  // x·y mod 2^61 − 1 for x, y < p: fold the high bits (2^61 ≡ 1)
+    const u128 t = static_cast<u128>(x) * y;
+    u64 r = static_cast<u64>(t & kP) + static_cast<u64>(t >> 61);  // < 2^62
+    r = (r & kP) + (r >> 61);
+    return r >= kP ? r - kP : r;
+  };
+  const auto inverse = [&](u64 x) {  // x^(p−2)
+    u64 result = 1, base = x;
+    for (u64 e = kP - 2; e > 0; e >>= 1) {
+      if (e & 1) result = mul(result, base);
+      base = mul(base, base);
+    }
+    return result;
+  };
+  const auto reduce = [](const std::vector<Integer>& c) {
+    std::vector<u64> out;
+    for (const auto& x : c) out.push_back(static_cast<u64>(mpz_fdiv_ui(x.get_mpz_t(), kP)));
+    return out;
+  };
+  std::vector<u64> x = reduce(a), y = reduce(b);
+  if (x.back() == 0 || y.back() == 0) return false;  // p divides a leading coefficient: say nothing
+  if (x.size() < y.size()) std::swap(x, y);
+  while (y.size() > 1) {  // Euclid over F_p; y has degree ≥ 1 here
+    const u64 lead = inverse(y.back());
+    while (x.size() >= y.size()) {
+      const u64 factor = mul(x.back(), lead);
+      const std::size_t shift = x.size() - y.size();
+      for (std::size_t i = 0; i < y.size(); ++i) x[shift + i] = (x[shift + i] + kP - mul(factor, y[i])) % kP;
+      while (!x.empty() && x.back() == 0) x.pop_back();
+      if (x.empty()) return false;  // y divides x: a gcd of degree ≥ 1 mod p
+    }
+    std::swap(x, y);
+  }
+  return y.size() == 1;  // a non-zero constant remainder
+}
+
 Polynomial PrimitivePart(const Polynomial& p) { return FromIntegerCoefficients(PrimitiveIntegerCoefficients(p)); }
 
 Polynomial FromIntegerCoefficients(const std::vector<Integer>& ascending) {

@@ -83,6 +83,12 @@ Polynomial SquareFreePart(const Polynomial& p);
 // (p's "primitive part"), ascending. Requires p != 0.
 std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p);
 
+// True when a and b (integer coefficients, ascending, degree ≥ 1) are certainly coprime: their
+// gcd modulo the prime 2^61 − 1, which divides neither leading coefficient, is a constant (the
+// image of the gcd over Q divides both images, so a constant gcd mod p means a constant gcd over
+// Q). False means "not shown": compute the gcd properly. Cost: O(deg²) word operations.
+bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>& b);
+
 // Same as a Polynomial with those integer coefficients.
 Polynomial PrimitivePart(const Polynomial& p);
 

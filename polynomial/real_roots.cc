@@ -70,96 +70,182 @@ Polynomial WithoutRootAtZero(const Polynomial& p) {
   return Polynomial(std::vector<Rational>(a.begin() + static_cast<std::ptrdiff_t>(j), a.end()));
 }
 
+// Roots are refined to this relative width as soon as they are found: one certified Newton
+// step from a long-double start (AlgebraicNumber::RefineToWidth), after which almost every
+// comparison, the gap samples and the caller's decimal and double forms are decided by the
+// intervals alone, without the kernel's refinement by bisection.
+constexpr unsigned long kRefinedBits = 48;
+
+void RefineRelative(AlgebraicNumber& x) {
+  // Relative to the smaller endpoint, which for an interval that starts at 0 (the one-root
+  // shortcut) is only known after a first, absolute, refinement: at most a few rounds.
+  for (int round = 0; round < 4 && !x.is_rational(); ++round) {
+    Rational width = abs(x.lower()) < abs(x.upper()) ? abs(x.lower()) : abs(x.upper());
+    const bool relative = width != 0;
+    if (!relative) width = x.upper() - x.lower();
+    mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), kRefinedBits);
+    width.canonicalize();
+    if (relative && x.upper() - x.lower() <= width) break;
+    x.RefineToWidth(width);
+  }
+  // A rational root p/q (lowest terms) of a primitive integer polynomial has q | a_n, so a_n·x
+  // is an integer: once the interval is narrower than 1/(2·a_n), rounding a_n·x at its middle
+  // gives the only candidate, and one exact evaluation settles it. So rational roots (the usual
+  // ones have small denominators) come back as rationals, with exact forms.
+  if (x.is_rational()) return;
+  const Integer lead = x.defining_polynomial().leading().get_num();
+  Rational scaled = (x.lower() + x.upper()) / 2 * lead;
+  Integer nearest;
+  mpz_fdiv_q(nearest.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  if (scaled - nearest >= Rational(1, 2)) nearest += 1;
+  const Rational candidate = MakeRational(nearest, lead);
+  if (candidate > x.lower() && candidate < x.upper() && x.defining_polynomial().Evaluate(candidate) == 0) {
+    x = AlgebraicNumber(candidate);
+  }
+}
+
+// 1 + ⌈max |a_i| / |a_n|⌉: every root has |x| below it (Cauchy's bound, strict).
+Integer RootBound(const std::vector<Integer>& a) {
+  Integer largest = 0;
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (mpz_cmpabs(a[i].get_mpz_t(), largest.get_mpz_t()) > 0) largest = abs(a[i]);
+  }
+  Integer lead = abs(a.back()), bound;
+  mpz_cdiv_q(bound.get_mpz_t(), largest.get_mpz_t(), lead.get_mpz_t());
+  return bound + 1;
+}
+
+// The positive roots of one primitive integer polynomial of degree ≥ 2 without a root at 0,
+// ascending, refined. One sign variation with p square-free (a modular certificate that p and
+// p' are coprime) means exactly one positive root, and (0, Cauchy bound) isolates it: no
+// kernel call. Otherwise CGAL's kernel isolates all real roots (told when p is known to be
+// square-free, which skips its own square-free factorisation) and the positive ones are kept.
+std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, int sign_variations) {
+  std::vector<Integer> derivative;
+  derivative.reserve(key.size() - 1);
+  for (std::size_t i = 1; i < key.size(); ++i) derivative.push_back(key[i] * static_cast<unsigned long>(i));
+  const bool square_free = CertainlyCoprime(key, derivative);
+  std::vector<AlgebraicNumber> out;
+  if (sign_variations == 1 && square_free) {
+    out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, Rational(0), Rational(RootBound(key))));
+  } else {
+    Kernel& kernel = ThreadKernel();
+    std::vector<CGAL::Gmpz> c;
+    c.reserve(key.size());
+    for (const auto& n : key) c.emplace_back(n.get_mpz_t());
+    std::vector<KReal> roots;
+    kernel.solve_1_object()(KPolynomial(c.begin(), c.end()), square_free, std::back_inserter(roots));
+    const KReal zero(0);
+    for (const auto& r : roots) {
+      // 0 is not a root (the caller divided it out): an interval on one side of it decides.
+      const bool positive = r.low() >= 0 ? true : r.high() <= 0 ? false : kernel.compare_1_object()(r, zero) == CGAL::LARGER;
+      if (positive) out.push_back(FromKernel(r));
+    }
+  }
+  for (auto& x : out) RefineRelative(x);
+  return out;
+}
+
+// -1, 0, +1 as a <, =, > b; the intervals decide unless they overlap.
+int CompareRefined(const AlgebraicNumber& a, const AlgebraicNumber& b) {
+  if (a.upper() < b.lower()) return -1;
+  if (b.upper() < a.lower()) return 1;
+  return Compare(a, b);
+}
+
 }  // namespace
 
 struct RootIsolationCache::Impl {
-  std::map<std::vector<Integer>, std::vector<KReal>> positive_roots;
+  std::map<std::vector<Integer>, std::vector<AlgebraicNumber>> positive_roots;
 };
 RootIsolationCache::RootIsolationCache() : impl_(std::make_unique<Impl>()) {}
 RootIsolationCache::~RootIsolationCache() = default;
 
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials, RootIsolationCache* cache) {
   try {
-    Kernel& kernel = ThreadKernel();
-    auto solve = kernel.solve_1_object();
-    auto compare = kernel.compare_1_object();
+    // Conditions repeat across Kharitonov polynomials: isolate each distinct primitive polynomial
+    // once. Keyed by its primitive integer coefficients (computed once: dedup, cache, kernel).
+    struct Solved {
+      std::vector<Integer> key;
+      std::vector<AlgebraicNumber> roots;
+    };
+    std::vector<Solved> solved;
     struct Found {
-      KReal value;
+      const AlgebraicNumber* value;
+      std::size_t solved, root;  // the same (solved, root) is the same number
       int index;
     };
     std::vector<Found> found;
-    const KReal zero(0);
-    // Conditions repeat across Kharitonov polynomials: isolate each distinct primitive polynomial
-    // once. Keyed by its primitive integer coefficients (computed once: dedup, cache, kernel).
-    std::vector<std::pair<std::vector<Integer>, std::vector<KReal>>> solved;
     for (std::size_t i = 0; i < polynomials.size(); ++i) {
       if (polynomials[i].degree() < 1) continue;
       // Descartes' rule of signs: no sign change in the coefficients, no positive root. Most
       // leading-coefficient and constant-term conditions (and many determinants) end here.
-      if (SignVariations(polynomials[i]) == 0) continue;
+      const int variations = SignVariations(polynomials[i]);
+      if (variations == 0) continue;
       std::vector<Integer> key = PrimitiveIntegerCoefficients(WithoutRootAtZero(polynomials[i]));
-      auto same = std::find_if(solved.begin(), solved.end(), [&](const auto& s) { return s.first == key; });
-      if (same == solved.end() && cache != nullptr) {
-        auto hit = cache->impl().positive_roots.find(key);
-        if (hit != cache->impl().positive_roots.end()) {
-          solved.emplace_back(std::move(key), hit->second);
-          same = std::prev(solved.end());
-        }
-      }
+      auto same = std::find_if(solved.begin(), solved.end(), [&](const Solved& s) { return s.key == key; });
       if (same == solved.end()) {
-        std::vector<KReal> roots, positive;
-        if (key.size() == 2) {
+        std::vector<AlgebraicNumber> roots;
+        auto hit = cache != nullptr ? cache->impl().positive_roots.find(key) : decltype(cache->impl().positive_roots.end()){};
+        if (cache != nullptr && hit != cache->impl().positive_roots.end()) {
+          roots = hit->second;
+        } else if (key.size() == 2) {
           // c1·g + c0: the root is the rational −c0/c1; no isolation needed.
           Rational root(-key[0], key[1]);
           root.canonicalize();
-          if (root > 0) positive.emplace_back(KBound(root.get_mpq_t()));
+          if (root > 0) roots.emplace_back(root);
         } else {
-          std::vector<CGAL::Gmpz> c;
-          c.reserve(key.size());
-          for (const auto& n : key) c.emplace_back(n.get_mpz_t());
-          solve(KPolynomial(c.begin(), c.end()), false, std::back_inserter(roots));
+          roots = PositiveRootsOf(key, variations);
         }
-        for (auto& r : roots) {
-          if (compare(r, zero) == CGAL::LARGER) positive.push_back(r);
-        }
-        if (cache != nullptr) cache->impl().positive_roots.emplace(key, positive);
-        solved.emplace_back(std::move(key), std::move(positive));
+        if (cache != nullptr && hit == cache->impl().positive_roots.end()) cache->impl().positive_roots.emplace(key, roots);
+        solved.push_back({std::move(key), std::move(roots)});
         same = std::prev(solved.end());
       }
-      for (const auto& r : same->second) found.push_back({r, static_cast<int>(i)});
+      // `solved` may grow below: address its entries by position.
+      const std::size_t s = static_cast<std::size_t>(same - solved.begin());
+      for (std::size_t r = 0; r < solved[s].roots.size(); ++r) found.push_back({nullptr, s, r, static_cast<int>(i)});
     }
-    std::sort(found.begin(), found.end(),
-              [&](const Found& a, const Found& b) { return compare(a.value, b.value) == CGAL::SMALLER; });
+    for (auto& f : found) f.value = &solved[f.solved].roots[f.root];
+    const auto compare = [](const Found& a, const Found& b) {
+      return a.solved == b.solved ? (a.root > b.root) - (a.root < b.root) : CompareRefined(*a.value, *b.value);
+    };
+    std::stable_sort(found.begin(), found.end(), [&](const Found& a, const Found& b) { return compare(a, b) < 0; });
     PositiveRootSet out;
-    std::vector<KReal> distinct;
-    for (auto& f : found) {
-      if (!distinct.empty() && compare(distinct.back(), f.value) == CGAL::EQUAL) {
+    for (const auto& f : found) {
+      if (!out.roots.empty() && compare(*(&f - 1), f) == 0) {
         auto& v = out.vanishing.back();
         if (std::find(v.begin(), v.end(), f.index) == v.end()) v.push_back(f.index);
         continue;
       }
-      distinct.push_back(f.value);
+      out.roots.push_back(*f.value);
       out.vanishing.push_back({f.index});
     }
-    auto between = kernel.bound_between_1_object();
-    KReal previous = zero;
-    for (const auto& r : distinct) {
-      // Disjoint isolating intervals leave an open gap (prev.high, r.low) between the roots:
-      // its simplest rational, without CGAL's refinement and comparison machinery.
-      const Rational gap_low = FromBound(previous.high()), gap_high = FromBound(r.low());
-      out.gap_samples.push_back(gap_low < gap_high ? SimplestBetween(gap_low, gap_high) : FromBound(between(previous, r)));
-      previous = r;
+    for (std::size_t i = 0; i < out.roots.size(); ++i) {
+      // Disjoint isolating intervals leave an open gap between consecutive roots: its simplest
+      // rational (short numbers make the callers' tests cheap). Distinct roots whose intervals
+      // still touch are refined until they do not.
+      AlgebraicNumber& b = out.roots[i];
+      if (i == 0) {
+        while (b.lower() <= 0) b.RefineToWidth((b.upper() - b.lower()) / 4);  // b > 0, never rational here
+      } else {
+        AlgebraicNumber& a = out.roots[i - 1];
+        while (!(a.upper() < b.lower())) {
+          if (!a.is_rational()) a.RefineToWidth((a.upper() - a.lower()) / 4);
+          if (!b.is_rational()) b.RefineToWidth((b.upper() - b.lower()) / 4);
+        }
+      }
+      const Rational gap_low = i == 0 ? Rational(0) : out.roots[i - 1].upper();
+      out.gap_samples.push_back(SimplestBetween(gap_low, out.roots[i].lower()));
     }
-    if (distinct.empty()) {
+    if (out.roots.empty()) {
       out.gap_samples.push_back(1);
     } else {
-      Rational top = FromBound(distinct.back().high());
+      const Rational& top = out.roots.back().upper();
       Integer ceiling;
       mpz_fdiv_q(ceiling.get_mpz_t(), top.get_num_mpz_t(), top.get_den_mpz_t());
       out.gap_samples.push_back(Rational(ceiling + 1));
     }
     for (auto& v : out.vanishing) std::sort(v.begin(), v.end());
-    for (const auto& r : distinct) out.roots.push_back(FromKernel(r));
     return out;
   } catch (const std::exception& e) {
     return InternalError(std::string("real-root isolation failed: ") + e.what());

@@ -76,6 +76,54 @@ TEST(PolynomialTest, GcdAgreesWithEuclidOverQ) {
   EXPECT_EQ(Gcd(P({1, p61}) * P({5, 1}), P({5, 1}) * P({2, 3})), P({5, 1}));
 }
 
+// The certificate itself on large coefficients (beyond 2^61, so that the reduction modulo the
+// prime and its products are exercised): pairs with a shared factor are never "certainly
+// coprime"; coprime pairs (Euclid over Q says so) are, but for the rare prime-divides case.
+TEST(PolynomialTest, CoprimalityCertificateOnLargeCoefficients) {
+  unsigned long long state = 987654321ULL;
+  const auto big = [&state]() {
+    Integer n = 0;
+    for (int limb = 0; limb < 3; ++limb) {  // ~90 bits, either sign
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      n = n * Integer("4294967296") + Integer(static_cast<unsigned long>(state >> 33));
+    }
+    return (state >> 7) % 2 == 0 ? n : Integer(-n);
+  };
+  const auto random_polynomial = [&](int degree) {
+    std::vector<Integer> c;
+    for (int k = 0; k <= degree; ++k) c.push_back(big());
+    if (c.back() == 0) c.back() = 1;
+    return c;
+  };
+  const auto times = [](const std::vector<Integer>& a, const std::vector<Integer>& b) {
+    std::vector<Integer> c(a.size() + b.size() - 1, Integer(0));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
+    }
+    return c;
+  };
+  int certified = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::vector<Integer> f = random_polynomial(1 + trial % 3), g = random_polynomial(1 + trial % 2),
+                               h = random_polynomial(2);
+    EXPECT_FALSE(CertainlyCoprime(times(f, g), times(f, h))) << trial;
+    // Coprime or not by Euclid over Q (Gcd itself would ask the certificate first).
+    Polynomial x = FromIntegerCoefficients(g), y = FromIntegerCoefficients(h);
+    while (!y.is_zero()) {
+      Polynomial r = DivideWithRemainder(x, y).remainder;
+      x = std::move(y);
+      y = std::move(r);
+    }
+    const bool coprime = x.degree() == 0;
+    if (coprime) {
+      certified += CertainlyCoprime(g, h) ? 1 : 0;
+    } else {
+      EXPECT_FALSE(CertainlyCoprime(g, h)) << trial;
+    }
+  }
+  EXPECT_GE(certified, 199);
+}
+
 TEST(PolynomialTest, SquareFreeAndPrimitive) {
   Polynomial p = P({-1, 1}) * P({-1, 1}) * P({2, 1});  // (x-1)^2 (x+2)
   EXPECT_EQ(SquareFreePart(p), P({-1, 1}) * P({2, 1}));

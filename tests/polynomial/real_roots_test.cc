@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace dob {
 namespace {
@@ -61,6 +62,99 @@ TEST(RealRootsTest, PositiveRootSetMergesAndSamples) {
   EXPECT_GT(set->gap_samples[1], 1);
   EXPECT_LT(set->gap_samples[1] * set->gap_samples[1], 2);
   EXPECT_GT(set->gap_samples[2] * set->gap_samples[2], 2);
+}
+
+// The merged positive roots against an independent route: every input isolated on its own over
+// the whole real line (the kernel's own square-free factorisation, no sign-variation shortcut),
+// filtered to x > 0 by exact comparison. Inputs are random products of linear and quadratic
+// factors — shared between inputs, repeated, with one sign variation or several — so that the
+// single-root shortcut, the kernel path, equal roots across inputs and rational roots all occur.
+TEST(RealRootsTest, PositiveRootSetAgreesWithSeparateIsolation) {
+  std::mt19937 rng(20261212);
+  std::uniform_int_distribution<int> small(-9, 9), count(1, 3), pick(0, 5);
+  const auto factor = [&]() {
+    if (pick(rng) < 3) {  // q·x − p
+      int q = std::uniform_int_distribution<int>(1, 4)(rng);
+      return Polynomial({small(rng), q});
+    }
+    return Polynomial({small(rng), small(rng), std::uniform_int_distribution<int>(1, 3)(rng)});
+  };
+  int shortcut_like = 0, total_roots = 0, rational_roots = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Polynomial> pool;
+    for (int k = 0; k < 4; ++k) pool.push_back(factor());
+    std::vector<Polynomial> in;
+    const int inputs = count(rng) + 1;
+    for (int i = 0; i < inputs; ++i) {
+      Polynomial p = Polynomial::Constant(std::uniform_int_distribution<int>(1, 5)(rng));
+      const int factors = count(rng);
+      for (int k = 0; k < factors; ++k) p *= pool[static_cast<std::size_t>(pick(rng) % 4)];
+      in.push_back(p);
+    }
+    StatusOr<PositiveRootSet> set = IsolatePositiveRoots(in);
+    ASSERT_TRUE(set.ok()) << trial;
+    std::vector<AlgebraicNumber> expected;
+    for (const auto& p : in) {
+      if (p.degree() < 1) continue;
+      StatusOr<std::vector<AlgebraicNumber>> all = IsolateRealRoots(p);
+      ASSERT_TRUE(all.ok());
+      int positive = 0;
+      for (const auto& r : *all) {
+        if (Compare(r, AlgebraicNumber(Rational(0))) <= 0) continue;
+        ++positive;
+        bool seen = false;
+        for (const auto& e : expected) seen = seen || Compare(e, r) == 0;
+        if (!seen) expected.push_back(r);
+      }
+      int changes = 0, last = 0;
+      for (const auto& c : p.coefficients()) {
+        if (sgn(c) != 0 && last != 0 && sgn(c) != last) ++changes;
+        if (sgn(c) != 0) last = sgn(c);
+      }
+      if (changes == 1 && positive == 1) ++shortcut_like;
+    }
+    ASSERT_EQ(set->roots.size(), expected.size()) << trial;
+    ASSERT_EQ(set->vanishing.size(), set->roots.size());
+    ASSERT_EQ(set->gap_samples.size(), set->roots.size() + 1);
+    for (std::size_t k = 0; k < set->roots.size(); ++k) {
+      const AlgebraicNumber& r = set->roots[k];
+      ++total_roots;
+      if (r.is_rational()) ++rational_roots;
+      if (k > 0) {
+        EXPECT_EQ(Compare(set->roots[k - 1], r), -1) << trial;
+      }
+      bool listed = false;
+      for (const auto& e : expected) listed = listed || Compare(e, r) == 0;
+      EXPECT_TRUE(listed) << trial;
+      std::vector<int> vanishing;
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        if (!in[i].is_zero() && SignAt(in[i], r) == 0) vanishing.push_back(static_cast<int>(i));
+      }
+      EXPECT_EQ(set->vanishing[k], vanishing) << trial;
+      const AlgebraicNumber below(set->gap_samples[k]), above(set->gap_samples[k + 1]);
+      EXPECT_EQ(Compare(below, r), -1) << trial;
+      EXPECT_EQ(Compare(above, r), 1) << trial;
+    }
+    EXPECT_GT(set->gap_samples[0], 0);
+  }
+  // The mix really exercised both paths and rational roots.
+  EXPECT_GT(shortcut_like, 50);
+  EXPECT_GT(total_roots, 300);
+  EXPECT_GT(rational_roots, 100);
+}
+
+// Roots with small denominators come back rational (exact forms), whichever path found them:
+// 3x − 1 inside a cubic with one positive root, and 2/5 as a double root with x² + 1.
+TEST(RealRootsTest, RationalRootsAreRecognised) {
+  const Polynomial cubic = Polynomial({-1, 3}) * Polynomial({2, 1}) * Polynomial({3, 1});  // one sign variation
+  const Polynomial square = Polynomial({-2, 5}) * Polynomial({-2, 5}) * Polynomial({1, 0, 1});
+  StatusOr<PositiveRootSet> set = IsolatePositiveRoots({cubic, square});
+  ASSERT_TRUE(set.ok());
+  ASSERT_EQ(set->roots.size(), 2u);
+  EXPECT_TRUE(set->roots[0].is_rational());
+  EXPECT_EQ(set->roots[0].lower(), MakeRational(1, 3));
+  EXPECT_TRUE(set->roots[1].is_rational());
+  EXPECT_EQ(set->roots[1].lower(), MakeRational(2, 5));
 }
 
 // From integer coefficients: content and sign are normalised (−4 + 2x² becomes x² − 2), and a
