@@ -32,8 +32,8 @@ CoefficientBoundsInG0 IntervalHullBounds(const std::vector<AffineCoefficient>& f
     for (const auto& term : coefficient.terms) {
       const UncertainParameter& q = parameters[static_cast<std::size_t>(term.parameter)];
       bool positive = term.multiplier.Evaluate(sample_g0) > 0;
-      lo += term.multiplier * (positive ? q.lo : q.hi);
-      hi += term.multiplier * (positive ? q.hi : q.lo);
+      lo.AddMultiple(term.multiplier, positive ? q.lo : q.hi);
+      hi.AddMultiple(term.multiplier, positive ? q.hi : q.lo);
     }
     out.lo.push_back(std::move(lo));
     out.hi.push_back(std::move(hi));

@@ -132,57 +132,56 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   // isolating interval, so it then isolates the same root).
   const Rational target = width / 4;
   const long bits = BitsFor(target) + 8;
-  std::vector<Integer> derivative;
-  for (std::size_t i = 1; i < integer_coefficients_.size(); ++i) derivative.push_back(integer_coefficients_[i] * static_cast<long>(i));
+  // The certificate: x ± 2^-j (dyadic, 2^-j <= target, so the result is at most width/2 wide)
+  // inside the isolating interval, with the sign change of the root there.
+  Rational step(1);
+  mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(BitsFor(target)));
+  const auto certify = [&](const Rational& centre) {
+    Rational a = centre - step, b = centre + step;
+    if (a < lower_) a = lower_;
+    if (b > upper_) b = upper_;
+    const int sa = SignAt(a), sb = SignAt(b);
+    if (sa == 0 || sb == 0) {
+      *this = AlgebraicNumber(sa == 0 ? a : b);
+      return true;
+    }
+    if (sa != sign_at_lower_ || sb != -sign_at_lower_) return false;
+    lower_ = std::move(a);
+    upper_ = std::move(b);
+    return true;
+  };
   const std::optional<Rational> start = FloatingStart(integer_coefficients_, lower_, upper_);
   if (start && sgn(*start) != 0) {
     // A converged long-double Newton estimate of a simple root, rounded to a double, is within a
     // few units of 2^-53 (relative) of it: when the width asked for is coarser than about 2^-48
-    // (relative), the dyadic bracket start ± 2^-k (2^-k <= width/4) is tried at once — two exact
-    // signs, no exact Newton steps. The sign certificate decides, as below.
+    // (relative), the bracket is tried around it at once — two exact signs, no exact Newton step.
     int exponent = 0;
     std::frexp(dob::ToDouble(*start), &exponent);  // |start| < 2^exponent
-    const long k = BitsFor(target);
-    if (k <= 50 - exponent) {
-      Rational step(1);
-      mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(k));
-      const Rational a = *start - step, b = *start + step;
-      if (a >= lower_ && b <= upper_) {
-        const int sa = SignAt(a), sb = SignAt(b);
-        if (sa == sign_at_lower_ && sb == -sign_at_lower_) {
-          lower_ = a;
-          upper_ = b;
-          return true;
-        }
-      }
-    }
+    if (BitsFor(target) <= 50 - exponent && certify(*start)) return true;
   }
+  std::vector<Integer> derivative;
+  for (std::size_t i = 1; i < integer_coefficients_.size(); ++i) derivative.push_back(integer_coefficients_[i] * static_cast<long>(i));
   Rational x = start.value_or((lower_ + upper_) / 2);
   if (x < lower_ || x > upper_) x = (lower_ + upper_) / 2;
-  bool converged = false;
-  for (int iteration = 0; iteration < 10 && !converged; ++iteration) {
+  for (int iteration = 0; iteration < 10; ++iteration) {
     // x − p(x)/p'(x) = (p·M − N)/(q·M) with N = q^n·p(x), M = q^(n−1)·p'(x), x = p/q.
     Integer m = HomogeneousValue(derivative, x.get_num(), x.get_den());
     if (m == 0) return false;
     const Integer n = HomogeneousValue(integer_coefficients_, x.get_num(), x.get_den());
     Rational next = DyadicFloor(x.get_num() * m - n, x.get_den() * m, bits);
     if (next < lower_ || next > upper_) return false;
-    converged = abs(next - x) <= target;
+    const Rational change = abs(next - x);
     x = std::move(next);
+    if (change <= target) return certify(x);
+    // Quadratic convergence: x is off by about C·change². Far below the target (C up to 2^8),
+    // the certificate is tried at once, saving the step that would only confirm it; when it
+    // fails the iteration goes on.
+    Rational squared = change * change;
+    mpz_mul_2exp(squared.get_num_mpz_t(), squared.get_num_mpz_t(), 8);
+    squared.canonicalize();
+    if (squared <= target && certify(x)) return true;
   }
-  if (!converged) return false;
-  Rational a = x - target, b = x + target;
-  if (a < lower_) a = lower_;
-  if (b > upper_) b = upper_;
-  const int sa = SignAt(a), sb = SignAt(b);
-  if (sa == 0 || sb == 0) {
-    *this = AlgebraicNumber(sa == 0 ? a : b);
-    return true;
-  }
-  if (sa != sign_at_lower_ || sb != -sign_at_lower_) return false;
-  lower_ = std::move(a);
-  upper_ = std::move(b);
-  return upper_ - lower_ <= width;
+  return false;
 }
 
 void AlgebraicNumber::RefineToWidth(const Rational& width) {

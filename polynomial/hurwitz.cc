@@ -109,16 +109,18 @@ std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Inte
   }
   // N!·f(x) = U_0 with U_N = Δ^N f(0), U_i = Δ^i f(0)·N!/i! + (x − i)·U_{i+1}: integers throughout.
   std::vector<Integer> u{f[static_cast<std::size_t>(last)]};
-  Integer ratio = 1;  // N!/i!
+  u.reserve(static_cast<std::size_t>(last) + 1);
+  Integer ratio = 1, t;  // ratio = N!/i!
   for (int i = last - 1; i >= 0; --i) {
-    ratio *= i + 1;
-    std::vector<Integer> next(u.size() + 1);
-    for (std::size_t c = 0; c < u.size(); ++c) {
-      next[c + 1] += u[c];
-      next[c] -= u[c] * i;
+    mpz_mul_ui(ratio.get_mpz_t(), ratio.get_mpz_t(), static_cast<unsigned long>(i + 1));
+    // u ← (x − i)·u + f_i·N!/i!, in place from the top: u[c] ← u[c−1] − i·u[c].
+    u.emplace_back(0);
+    for (std::size_t c = u.size() - 1; c >= 1; --c) {
+      mpz_mul_si(t.get_mpz_t(), u[c].get_mpz_t(), i);
+      mpz_sub(u[c].get_mpz_t(), u[c - 1].get_mpz_t(), t.get_mpz_t());
     }
-    next[0] += f[static_cast<std::size_t>(i)] * ratio;
-    u = std::move(next);
+    mpz_mul_si(u[0].get_mpz_t(), u[0].get_mpz_t(), -i);
+    mpz_addmul(u[0].get_mpz_t(), f[static_cast<std::size_t>(i)].get_mpz_t(), ratio.get_mpz_t());
   }
   while (u.size() > 1 && u.back() == 0) u.pop_back();
   return u;  // N!·Δ_k, ascending

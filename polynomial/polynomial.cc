@@ -54,6 +54,17 @@ Polynomial& Polynomial::operator+=(const Polynomial& other) {
   return *this;
 }
 
+Polynomial& Polynomial::AddMultiple(const Polynomial& p, const Rational& c) {
+  if (p.coefficients_.size() > coefficients_.size()) coefficients_.resize(p.coefficients_.size());
+  Rational term;
+  for (std::size_t k = 0; k < p.coefficients_.size(); ++k) {
+    mpq_mul(term.get_mpq_t(), p.coefficients_[k].get_mpq_t(), c.get_mpq_t());
+    mpq_add(coefficients_[k].get_mpq_t(), coefficients_[k].get_mpq_t(), term.get_mpq_t());
+  }
+  Trim();
+  return *this;
+}
+
 Polynomial& Polynomial::operator-=(const Polynomial& other) {
   if (other.coefficients_.size() > coefficients_.size()) coefficients_.resize(other.coefficients_.size());
   for (std::size_t k = 0; k < other.coefficients_.size(); ++k) coefficients_[k] -= other.coefficients_[k];

@@ -38,6 +38,8 @@ class Polynomial {
   Polynomial& operator-=(const Polynomial& other);
   Polynomial& operator*=(const Polynomial& other);
   Polynomial& operator*=(const Rational& c);
+  // *this += c·p, without a temporary polynomial.
+  Polynomial& AddMultiple(const Polynomial& p, const Rational& c);
   friend Polynomial operator+(Polynomial a, const Polynomial& b) { return a += b; }
   friend Polynomial operator-(Polynomial a, const Polynomial& b) { return a -= b; }
   friend Polynomial operator*(const Polynomial& a, const Polynomial& b);

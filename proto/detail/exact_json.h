@@ -30,8 +30,9 @@ struct ExactForms {
 
 // `refined` (optional) receives the number refined to 1e-32, for later decimal forms at no cost.
 inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumber* refined = nullptr) {
+  static const Rational kWidth(1, Integer("100000000000000000000000000000000"));  // 1e-32
   AlgebraicNumber x = number;
-  x.RefineToWidth(Rational(1, Integer("100000000000000000000000000000000")));
+  x.RefineToWidth(kWidth);
   Json out = Json::object();
   out.get_ref<Json::object_t&>().reserve(4);  // members live in a vector: no regrowth
   Json coefficients = Json::array();

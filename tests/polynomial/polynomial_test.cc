@@ -124,6 +124,19 @@ TEST(PolynomialTest, CoprimalityCertificateOnLargeCoefficients) {
   EXPECT_GE(certified, 199);
 }
 
+// AddMultiple is p += c·q without the temporary; it trims what cancels.
+TEST(PolynomialTest, AddMultiple) {
+  Polynomial p = P({1, Rational(2, 3), 5});
+  p.AddMultiple(P({Rational(1, 2), 0, 0, 7}), Rational(-4, 3));
+  EXPECT_EQ(p, P({Rational(1, 3), Rational(2, 3), 5, Rational(-28, 3)}));
+  Polynomial q = P({1, 2, 3});
+  q.AddMultiple(P({2, 4, 6}), Rational(-1, 2));
+  EXPECT_TRUE(q.is_zero());
+  Polynomial zero;
+  zero.AddMultiple(P({0, 3}), 2);
+  EXPECT_EQ(zero, P({0, 6}));
+}
+
 TEST(PolynomialTest, SquareFreeAndPrimitive) {
   Polynomial p = P({-1, 1}) * P({-1, 1}) * P({2, 1});  // (x-1)^2 (x+2)
   EXPECT_EQ(SquareFreePart(p), P({-1, 1}) * P({2, 1}));
