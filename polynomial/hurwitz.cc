@@ -183,17 +183,21 @@ bool IsHurwitz(std::vector<Integer> b) {
   // F_{k+1}[i] = (F_k[0]·F_{k−1}[i+1] − F_{k−1}[0]·F_k[i+1]) / Δ_{k−2}, an exact division (the
   // entries are minors of the Hurwitz matrix). Hurwitz iff every F_k[0] > 0.
   std::vector<Integer> upper, lower;
-  for (std::size_t k = 0; k <= n; k += 2) upper.push_back(b[n - k]);
-  for (std::size_t k = 1; k <= n; k += 2) lower.push_back(b[n - k]);
+  upper.reserve(n / 2 + 1);
+  lower.reserve(n / 2 + 1);
+  for (std::size_t k = 0; k <= n; k += 2) upper.push_back(std::move(b[n - k]));
+  for (std::size_t k = 1; k <= n; k += 2) lower.push_back(std::move(b[n - k]));
   std::vector<Integer> first = {upper[0], lower[0]};  // F_k[0]
   for (std::size_t row = 1; row < n; ++row) {
     if (lower.empty() || lower[0] <= 0) return false;
-    const Integer divisor = row >= 3 ? first[row - 2] : Integer(1);  // Δ_{row−2}
+    const Integer* divisor = row >= 3 ? &first[row - 2] : nullptr;  // Δ_{row−2} (none: 1)
     std::vector<Integer> next;
+    next.reserve(upper.size());
     for (std::size_t i = 0; i + 1 < upper.size(); ++i) {
-      Integer v = lower[0] * upper[i + 1];
-      if (i + 1 < lower.size()) v -= upper[0] * lower[i + 1];
-      if (divisor != 1) mpz_divexact(v.get_mpz_t(), v.get_mpz_t(), divisor.get_mpz_t());
+      Integer v;
+      mpz_mul(v.get_mpz_t(), lower[0].get_mpz_t(), upper[i + 1].get_mpz_t());
+      if (i + 1 < lower.size()) mpz_submul(v.get_mpz_t(), upper[0].get_mpz_t(), lower[i + 1].get_mpz_t());
+      if (divisor != nullptr && *divisor != 1) mpz_divexact(v.get_mpz_t(), v.get_mpz_t(), divisor->get_mpz_t());
       next.push_back(std::move(v));
     }
     upper = std::move(lower);

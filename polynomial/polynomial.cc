@@ -182,10 +182,12 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
   for (const auto& c : p.coefficients()) {
     Integer n = c.get_num() * (lcm_den / c.get_den());
     mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), n.get_mpz_t());
-    out.push_back(n);
+    out.push_back(std::move(n));
   }
   if (p.leading() < 0) content = -content;
-  for (auto& n : out) n /= content;
+  if (content != 1) {
+    for (auto& n : out) mpz_divexact(n.get_mpz_t(), n.get_mpz_t(), content.get_mpz_t());
+  }
   return out;
 }
 
@@ -199,28 +201,25 @@ bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>&
     r = (r & kP) + (r >> 61);
     return r >= kP ? r - kP : r;
   };
-  const auto inverse = [&](u64 x) {  // x^(p−2)
-    u64 result = 1, base = x;
-    for (u64 e = kP - 2; e > 0; e >>= 1) {
-      if (e & 1) result = mul(result, base);
-      base = mul(base, base);
-    }
-    return result;
-  };
   const auto reduce = [](const std::vector<Integer>& c) {
     std::vector<u64> out;
+    out.reserve(c.size());
     for (const auto& x : c) out.push_back(static_cast<u64>(mpz_fdiv_ui(x.get_mpz_t(), kP)));
     return out;
   };
   std::vector<u64> x = reduce(a), y = reduce(b);
   if (x.back() == 0 || y.back() == 0) return false;  // p divides a leading coefficient: say nothing
   if (x.size() < y.size()) std::swap(x, y);
-  while (y.size() > 1) {  // Euclid over F_p; y has degree ≥ 1 here
-    const u64 lead = inverse(y.back());
+  while (y.size() > 1) {  // Euclid over F_p, division-free: x ← lead(y)·x − lead(x)·X^shift·y
+    const u64 lead = y.back();  // scaling by a non-zero constant keeps the gcd's degree
     while (x.size() >= y.size()) {
-      const u64 factor = mul(x.back(), lead);
+      const u64 factor = x.back();
       const std::size_t shift = x.size() - y.size();
-      for (std::size_t i = 0; i < y.size(); ++i) x[shift + i] = (x[shift + i] + kP - mul(factor, y[i])) % kP;
+      for (std::size_t i = 0; i < shift; ++i) x[i] = mul(x[i], lead);
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        const u64 left = mul(x[shift + i], lead), right = mul(factor, y[i]);
+        x[shift + i] = left >= right ? left - right : left + kP - right;
+      }
       while (!x.empty() && x.back() == 0) x.pop_back();
       if (x.empty()) return false;  // y divides x: a gcd of degree ≥ 1 mod p
     }

@@ -162,6 +162,13 @@ RootIsolationCache::RootIsolationCache() : impl_(std::make_unique<Impl>()) {}
 RootIsolationCache::~RootIsolationCache() = default;
 
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials, RootIsolationCache* cache) {
+  std::vector<const Polynomial*> pointers;
+  pointers.reserve(polynomials.size());
+  for (const auto& p : polynomials) pointers.push_back(&p);
+  return IsolatePositiveRoots(pointers, cache);
+}
+
+StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<const Polynomial*>& polynomials, RootIsolationCache* cache) {
   try {
     // Conditions repeat across Kharitonov polynomials: isolate each distinct primitive polynomial
     // once. Keyed by its primitive integer coefficients (computed once: dedup, cache, kernel).
@@ -177,12 +184,13 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& po
     };
     std::vector<Found> found;
     for (std::size_t i = 0; i < polynomials.size(); ++i) {
-      if (polynomials[i].degree() < 1) continue;
+      const Polynomial& polynomial = *polynomials[i];
+      if (polynomial.degree() < 1) continue;
       // Descartes' rule of signs: no sign change in the coefficients, no positive root. Most
       // leading-coefficient and constant-term conditions (and many determinants) end here.
-      const int variations = SignVariations(polynomials[i]);
+      const int variations = SignVariations(polynomial);
       if (variations == 0) continue;
-      std::vector<Integer> key = PrimitiveIntegerCoefficients(WithoutRootAtZero(polynomials[i]));
+      std::vector<Integer> key = PrimitiveIntegerCoefficients(WithoutRootAtZero(polynomial));
       auto same = std::find_if(solved.begin(), solved.end(), [&](const Solved& s) { return s.key == key; });
       if (same == solved.end()) {
         std::vector<AlgebraicNumber> roots;
@@ -206,19 +214,23 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& po
       for (std::size_t r = 0; r < solved[s].roots.size(); ++r) found.push_back({nullptr, s, r, static_cast<int>(i)});
     }
     for (auto& f : found) f.value = &solved[f.solved].roots[f.root];
-    const auto compare = [](const Found& a, const Found& b) {
-      return a.solved == b.solved ? (a.root > b.root) - (a.root < b.root) : CompareRefined(*a.value, *b.value);
-    };
-    std::stable_sort(found.begin(), found.end(), [&](const Found& a, const Found& b) { return compare(a, b) < 0; });
+    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+      return a.solved == b.solved ? a.root < b.root : CompareRefined(*a.value, *b.value) < 0;
+    });
     PositiveRootSet out;
+    const Found* last = nullptr;  // the entry the last distinct root came from (moved from there)
     for (const auto& f : found) {
-      if (!out.roots.empty() && compare(*(&f - 1), f) == 0) {
+      const bool same = last != nullptr && (last->solved == f.solved ? last->root == f.root
+                                                                      : CompareRefined(out.roots.back(), *f.value) == 0);
+      if (same) {
         auto& v = out.vanishing.back();
         if (std::find(v.begin(), v.end(), f.index) == v.end()) v.push_back(f.index);
         continue;
       }
-      out.roots.push_back(*f.value);
+      // Each (polynomial, root) pair is one distinct root, taken once: moved, not copied.
+      out.roots.push_back(std::move(solved[f.solved].roots[f.root]));
       out.vanishing.push_back({f.index});
+      last = &f;
     }
     for (std::size_t i = 0; i < out.roots.size(); ++i) {
       // Disjoint isolating intervals leave an open gap between consecutive roots: its simplest

@@ -49,6 +49,9 @@ class RootIsolationCache {
 // `cache` (optional) is consulted and filled.
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials,
                                                RootIsolationCache* cache = nullptr);
+// The same for polynomials held elsewhere (no copies; none may be null).
+StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<const Polynomial*>& polynomials,
+                                               RootIsolationCache* cache = nullptr);
 
 // All real roots of one polynomial, ascending (p != 0).
 StatusOr<std::vector<AlgebraicNumber>> IsolateRealRoots(const Polynomial& p);

@@ -7,9 +7,9 @@ namespace dob {
 StatusOr<SweepResult> SweepG0(const std::vector<SweepCondition>& conditions, const GapTest& gap_inside,
                               const PointTest& point_verdict, const Deadline& deadline, RootIsolationCache* cache,
                               const EvidenceFilter& evidence) {
-  std::vector<Polynomial> polynomials;
+  std::vector<const Polynomial*> polynomials;
   polynomials.reserve(conditions.size());
-  for (const auto& c : conditions) polynomials.push_back(c.polynomial);
+  for (const auto& c : conditions) polynomials.push_back(&c.polynomial);
   DOB_ASSIGN_OR_RETURN(PositiveRootSet critical, IsolatePositiveRoots(polynomials, cache));
   DOB_RETURN_IF_ERROR(deadline.Check("the isolation of critical bandwidths"));
   std::vector<bool> gap;
@@ -20,8 +20,9 @@ StatusOr<SweepResult> SweepG0(const std::vector<SweepCondition>& conditions, con
   DOB_RETURN_IF_ERROR(deadline.Check("the exact sample tests"));
   SweepResult result;
   result.critical_points = static_cast<int>(critical.roots.size());
-  std::optional<Boundary> open_from;
-  if (gap[0]) open_from = Boundary{AlgebraicNumber(Rational(0)), {}};
+  // The start of the interval being built, when one is open (g0 = 0 for the first gap).
+  bool is_open = gap[0];
+  Boundary open_from{AlgebraicNumber(Rational(0)), {}};
   for (std::size_t i = 0; i < critical.roots.size(); ++i) {
     std::vector<BoundaryCondition> here;
     for (int index : evidence ? evidence(critical.roots[i], critical.vanishing[i]) : critical.vanishing[i]) {
@@ -32,14 +33,23 @@ StatusOr<SweepResult> SweepG0(const std::vector<SweepCondition>& conditions, con
       DOB_ASSIGN_OR_RETURN(PointVerdict verdict, point_verdict(critical.roots[i], critical.vanishing[i]));
       point_inside = verdict == PointVerdict::kLikeNeighbours;
     }
-    Boundary boundary{critical.roots[i], std::move(here)};
-    if (open_from && !(point_inside && gap[i + 1])) {
-      result.set.intervals.push_back({*open_from, boundary});
-      open_from.reset();
+    Boundary boundary{std::move(critical.roots[i]), std::move(here)};  // roots[i] is not read again
+    const bool close = is_open && !(point_inside && gap[i + 1]);
+    const bool open = (close || !is_open) && gap[i + 1];  // the same point may close and reopen
+    if (close) {
+      if (open) {
+        result.set.intervals.push_back({std::move(open_from), boundary});
+      } else {
+        result.set.intervals.push_back({std::move(open_from), std::move(boundary)});
+      }
+      is_open = false;
     }
-    if (!open_from && gap[i + 1]) open_from = boundary;
+    if (open) {
+      open_from = std::move(boundary);
+      is_open = true;
+    }
   }
-  if (open_from) result.set.intervals.push_back({*open_from, std::nullopt});
+  if (is_open) result.set.intervals.push_back({std::move(open_from), std::nullopt});
   return result;
 }
 

@@ -118,7 +118,10 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
     CoefficientBoundsInG0 bounds = IntervalHullBounds(form, family.parameters, splits.gap_samples[piece]);
     if (splits.gap_samples.size() == 1) single_piece.emplace(bounds);
     for (KharitonovLabel label : kKharitonovLabels) {
-      std::vector<Polynomial> k = KharitonovPolynomial(bounds.lo, bounds.hi, label);
+      // Coefficient j of this Kharitonov polynomial (a bound, not a copy of all of them).
+      const auto coefficient = [&](int j) -> const Polynomial& {
+        return TakesUpperBound(label, j) ? bounds.hi[static_cast<std::size_t>(j)] : bounds.lo[static_cast<std::size_t>(j)];
+      };
       const auto add = [&](BoundaryCondition::Kind kind, int order, Polynomial p) {
         // A condition that vanishes identically decides its whole piece; the samples see it.
         if (p.is_zero()) return;
@@ -130,14 +133,14 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
         conditions.push_back({std::move(p), std::move(what)});
         piece_of.push_back(static_cast<int>(piece));
       };
-      add(BoundaryCondition::Kind::kConstantTerm, 0, k.front());
-      if (n >= 1) add(BoundaryCondition::Kind::kLeadingCoefficient, n, k.back());
+      add(BoundaryCondition::Kind::kConstantTerm, 0, coefficient(0));
+      if (n >= 1) add(BoundaryCondition::Kind::kLeadingCoefficient, n, coefficient(n));
       if (n >= 2) {
         // One piece (the usual case): a positive multiple of Δ_{n−1} from the hull's integer
         // form — its roots are all the sweep needs — without rational arithmetic.
         add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1,
             single_piece ? FromIntegerCoefficients(ScaledHurwitzDeterminant(single_piece->Kharitonov(label), n - 1))
-                         : HurwitzDeterminant(k, n - 1));
+                         : HurwitzDeterminant(KharitonovPolynomial(bounds.lo, bounds.hi, label), n - 1));
       }
     }
     DOB_RETURN_IF_ERROR(deadline.Check("the Hurwitz determinants"));
