@@ -72,15 +72,17 @@ CommonFactorSplit SplitCommonFactor(PolynomialFamily family) {
   // a constant candidate proves there is no common factor with one gcd over Q (the costly part);
   // otherwise every group is divided (the quotients are needed anyway) and, should one not be
   // divisible, the gcd is taken with it and the divisions start again.
+  // The multipliers are powers of two (2^1 … 2^31, distinct for the first 31 groups): scaling a
+  // rational by 2^e is a shift, not a multiplication with gcds.
   std::vector<Rational> combined(n);
   Rational term;
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    const long multiplier = static_cast<long>(2 * i + 1 + (i * i) % 7);
+    const auto exponent = static_cast<mp_bitcnt_t>(1 + (7 * i) % 31);
     const std::vector<Rational>& g = groups[i].coefficients();
     for (std::size_t k = 0; k < g.size(); ++k) {
       if (g[k] == 0) continue;
-      term = g[k] * multiplier;
-      combined[k] += term;
+      mpq_mul_2exp(term.get_mpq_t(), g[k].get_mpq_t(), exponent);
+      mpq_add(combined[k].get_mpq_t(), combined[k].get_mpq_t(), term.get_mpq_t());
     }
   }
   Polynomial factor = Gcd(groups.front(), Polynomial(std::move(combined)));

@@ -63,8 +63,7 @@ Polynomial Gcd(const Polynomial& a, const Polynomial& b) {
   }
   if (a.degree() == 0 || b.degree() == 0) return Polynomial::Constant(1);
   // Most gcds asked for are 1 (no common factor): a modular certificate settles those cheaply.
-  const std::vector<Integer> ia = PrimitiveIntegerCoefficients(a), ib = PrimitiveIntegerCoefficients(b);
-  if (CertainlyCoprime(ia, ib)) return Polynomial::Constant(1);
+  if (CertainlyCoprime(a, b)) return Polynomial::Constant(1);
   const auto small = [](const Polynomial& p) {
     if (p.degree() > 8) return false;
     for (const auto& c : p.coefficients()) {
@@ -84,7 +83,7 @@ Polynomial Gcd(const Polynomial& a, const Polynomial& b) {
     return x * Rational(1 / x.leading());
   }
   Polynomial g = FromKernel(CGAL::Polynomial_traits_d<K1>::Gcd_up_to_constant_factor()(
-      ToKernelIntegers(ia), ToKernelIntegers(ib)));
+      ToKernelIntegers(PrimitiveIntegerCoefficients(a)), ToKernelIntegers(PrimitiveIntegerCoefficients(b))));
   return g * Rational(1 / g.leading());
 }
 

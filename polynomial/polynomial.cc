@@ -191,33 +191,39 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
   return out;
 }
 
-bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>& b) {
-  using u64 = unsigned long long;
-  __extension__ typedef unsigned __int128 u128;  // a GCC/Clang extension, on every 64-bit target here
-  constexpr u64 kP = (1ULL << 61) - 1;
-  const auto mul = [](u64 x, u64 y) {  // x·y mod 2^61 − 1 for x, y < p: fold the high bits (2^61 ≡ 1)
-    const u128 t = static_cast<u128>(x) * y;
-    u64 r = static_cast<u64>(t & kP) + static_cast<u64>(t >> 61);  // < 2^62
-    r = (r & kP) + (r >> 61);
-    return r >= kP ? r - kP : r;
-  };
-  const auto reduce = [](const std::vector<Integer>& c) {
-    std::vector<u64> out;
-    out.reserve(c.size());
-    for (const auto& x : c) out.push_back(static_cast<u64>(mpz_fdiv_ui(x.get_mpz_t(), kP)));
-    return out;
-  };
-  std::vector<u64> x = reduce(a), y = reduce(b);
-  if (x.back() == 0 || y.back() == 0) return false;  // p divides a leading coefficient: say nothing
+namespace {
+
+using u64 = unsigned long long;
+__extension__ typedef unsigned __int128 u128;  // a GCC/Clang extension, on every 64-bit target here
+constexpr u64 kP = (1ULL << 61) - 1;
+
+u64 MulModP(u64 x, u64 y) {  // x·y mod 2^61 − 1 for x, y < p: fold the high bits (2^61 ≡ 1)
+  const u128 t = static_cast<u128>(x) * y;
+  u64 r = static_cast<u64>(t & kP) + static_cast<u64>(t >> 61);  // < 2^62
+  r = (r & kP) + (r >> 61);
+  return r >= kP ? r - kP : r;
+}
+
+u64 InverseModP(u64 x) {  // x^(p−2), x ≠ 0
+  u64 result = 1, base = x;
+  for (u64 e = kP - 2; e > 0; e >>= 1) {
+    if (e & 1) result = MulModP(result, base);
+    base = MulModP(base, base);
+  }
+  return result;
+}
+
+// Whether the images x, y (leading entries non-zero, degrees ≥ 1) have a constant gcd over F_p.
+bool CoprimeModP(std::vector<u64> x, std::vector<u64> y) {
   if (x.size() < y.size()) std::swap(x, y);
   while (y.size() > 1) {  // Euclid over F_p, division-free: x ← lead(y)·x − lead(x)·X^shift·y
     const u64 lead = y.back();  // scaling by a non-zero constant keeps the gcd's degree
     while (x.size() >= y.size()) {
       const u64 factor = x.back();
       const std::size_t shift = x.size() - y.size();
-      for (std::size_t i = 0; i < shift; ++i) x[i] = mul(x[i], lead);
+      for (std::size_t i = 0; i < shift; ++i) x[i] = MulModP(x[i], lead);
       for (std::size_t i = 0; i < y.size(); ++i) {
-        const u64 left = mul(x[shift + i], lead), right = mul(factor, y[i]);
+        const u64 left = MulModP(x[shift + i], lead), right = MulModP(factor, y[i]);
         x[shift + i] = left >= right ? left - right : left + kP - right;
       }
       while (!x.empty() && x.back() == 0) x.pop_back();
@@ -226,6 +232,47 @@ bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>&
     std::swap(x, y);
   }
   return y.size() == 1;  // a non-zero constant remainder
+}
+
+}  // namespace
+
+bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>& b) {
+  const auto reduce = [](const std::vector<Integer>& c) {
+    std::vector<u64> out;
+    out.reserve(c.size());
+    for (const auto& x : c) out.push_back(static_cast<u64>(mpz_fdiv_ui(x.get_mpz_t(), kP)));
+    return out;
+  };
+  std::vector<u64> x = reduce(a), y = reduce(b);
+  if (x.back() == 0 || y.back() == 0) return false;  // p divides a leading coefficient: say nothing
+  return CoprimeModP(std::move(x), std::move(y));
+}
+
+bool CertainlyCoprime(const Polynomial& a, const Polynomial& b) {
+  // Each coefficient n/d becomes n·d⁻¹ mod p (a multiple of the primitive integer polynomial, by
+  // a unit mod p: the same gcd degree). No certificate when p divides a denominator or a leading
+  // coefficient. Denominators repeat: the last inverse is remembered.
+  u64 last_denominator = 1, last_inverse = 1;
+  bool ok = true;
+  const auto reduce = [&](const Polynomial& p) {
+    std::vector<u64> out;
+    out.reserve(p.coefficients().size());
+    for (const auto& c : p.coefficients()) {
+      const u64 n = static_cast<u64>(mpz_fdiv_ui(c.get_num_mpz_t(), kP));
+      const u64 d = static_cast<u64>(mpz_fdiv_ui(c.get_den_mpz_t(), kP));
+      if (d == 0) ok = false;
+      if (d != last_denominator && d != 0) {
+        last_denominator = d;
+        last_inverse = InverseModP(d);
+      }
+      out.push_back(d == 1 ? n : MulModP(n, last_inverse));
+    }
+    return out;
+  };
+  if (a.degree() < 1 || b.degree() < 1) return false;
+  std::vector<u64> x = reduce(a), y = reduce(b);
+  if (!ok || x.back() == 0 || y.back() == 0) return false;
+  return CoprimeModP(std::move(x), std::move(y));
 }
 
 Polynomial PrimitivePart(const Polynomial& p) { return FromIntegerCoefficients(PrimitiveIntegerCoefficients(p)); }

@@ -90,6 +90,9 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p);
 // image of the gcd over Q divides both images, so a constant gcd mod p means a constant gcd over
 // Q). False means "not shown": compute the gcd properly. Cost: O(deg²) word operations.
 bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>& b);
+// The same for rational coefficients (degrees ≥ 1), reduced modulo p directly (no integer
+// polynomials formed); also "not shown" when p divides a denominator.
+bool CertainlyCoprime(const Polynomial& a, const Polynomial& b);
 
 // Same as a Polynomial with those integer coefficients.
 Polynomial PrimitivePart(const Polynomial& p);

@@ -102,7 +102,7 @@ TEST(PolynomialTest, CoprimalityCertificateOnLargeCoefficients) {
     }
     return c;
   };
-  int certified = 0;
+  int certified = 0, certified_rational = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const std::vector<Integer> f = random_polynomial(1 + trial % 3), g = random_polynomial(1 + trial % 2),
                                h = random_polynomial(2);
@@ -115,13 +115,25 @@ TEST(PolynomialTest, CoprimalityCertificateOnLargeCoefficients) {
       y = std::move(r);
     }
     const bool coprime = x.degree() == 0;
+    // The rational form: the same polynomials divided by large integers (a unit mod p unless
+    // p divides it) must give the same verdict.
+    const Rational d1(Integer("1000000000000000000007")), d2(Integer("3") * Integer("4294967311"));
+    const Polynomial rg = FromIntegerCoefficients(g) * Rational(1 / d1), rh = FromIntegerCoefficients(h) * Rational(1 / d2);
+    EXPECT_FALSE(CertainlyCoprime(FromIntegerCoefficients(times(f, g)) * Rational(1 / d2), rh * FromIntegerCoefficients(f))) << trial;
     if (coprime) {
       certified += CertainlyCoprime(g, h) ? 1 : 0;
+      certified_rational += CertainlyCoprime(rg, rh) ? 1 : 0;
     } else {
       EXPECT_FALSE(CertainlyCoprime(g, h)) << trial;
+      EXPECT_FALSE(CertainlyCoprime(rg, rh)) << trial;
     }
   }
   EXPECT_GE(certified, 199);
+  EXPECT_GE(certified_rational, 199);
+  // A denominator the prime divides: no certificate (the image is undefined).
+  const Rational p61(Integer("2305843009213693951"));
+  EXPECT_FALSE(CertainlyCoprime(Polynomial({1, Rational(1) / p61}), Polynomial({2, 1})));
+  EXPECT_TRUE(CertainlyCoprime(Polynomial({1, Rational(1, 3)}), Polynomial({2, 1})));
 }
 
 // AddMultiple is p += c·q without the temporary; it trims what cancels.
