@@ -59,8 +59,13 @@ DobLoops BuildLoopFamilies(const DobProblem& problem) {
   DobLoops out;
   // C in lowest terms with a monic denominator: a PID with ki = 0 has Cd = 1, not s.
   Polynomial common = Gcd(problem.controller.numerator, problem.controller.denominator);
-  out.controller.numerator = DivideWithRemainder(problem.controller.numerator, common).quotient;
-  out.controller.denominator = DivideWithRemainder(problem.controller.denominator, common).quotient;
+  if (common.degree() >= 1) {
+    out.controller.numerator = DivideWithRemainder(problem.controller.numerator, common).quotient;
+    out.controller.denominator = DivideWithRemainder(problem.controller.denominator, common).quotient;
+  } else {  // coprime (the usual case): nothing to divide
+    out.controller.numerator = problem.controller.numerator;
+    out.controller.denominator = problem.controller.denominator;
+  }
   Rational lead = out.controller.denominator.leading();
   out.controller.numerator *= Rational(1 / lead);
   out.controller.denominator *= Rational(1 / lead);

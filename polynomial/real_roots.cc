@@ -70,24 +70,18 @@ Polynomial WithoutRootAtZero(const Polynomial& p) {
   return Polynomial(std::vector<Rational>(a.begin() + static_cast<std::ptrdiff_t>(j), a.end()));
 }
 
-// Roots are refined to this relative width as soon as they are found: one certified Newton
-// step from a long-double start (AlgebraicNumber::RefineToWidth), after which almost every
-// comparison, the gap samples and the caller's decimal and double forms are decided by the
-// intervals alone, without the kernel's refinement by bisection.
+// Roots are refined as soon as they are found, to 2^-48 of the width they were found with: one
+// certified double-precision bracket (AlgebraicNumber::RefineToWidth), after which almost every
+// comparison and the gap samples are decided by the intervals alone, without the kernel's
+// refinement by bisection (the encoder refines the numbers it prints further, itself).
 constexpr unsigned long kRefinedBits = 48;
 
-void RefineRelative(AlgebraicNumber& x) {
-  // Relative to the smaller endpoint, which for an interval that starts at 0 (the one-root
-  // shortcut) is only known after a first, absolute, refinement: at most a few rounds.
-  for (int round = 0; round < 4 && !x.is_rational(); ++round) {
-    Rational width = abs(x.lower()) < abs(x.upper()) ? abs(x.lower()) : abs(x.upper());
-    const bool relative = width != 0;
-    if (!relative) width = x.upper() - x.lower();
-    mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), kRefinedBits);
-    width.canonicalize();
-    if (relative && x.upper() - x.lower() <= width) break;
-    x.RefineToWidth(width);
-  }
+void RefineFound(AlgebraicNumber& x) {
+  if (x.is_rational()) return;
+  Rational width = x.upper() - x.lower();
+  mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), kRefinedBits);
+  width.canonicalize();
+  x.RefineToWidth(width);
   // A rational root p/q (lowest terms) of a primitive integer polynomial has q | a_n, so a_n·x
   // is an integer: once the interval is narrower than 1/(2·a_n), rounding a_n·x at its middle
   // gives the only candidate, and one exact evaluation settles it. So rational roots (the usual
@@ -142,7 +136,7 @@ std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, in
       if (positive) out.push_back(FromKernel(r));
     }
   }
-  for (auto& x : out) RefineRelative(x);
+  for (auto& x : out) RefineFound(x);
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <utility>
 
 namespace dob {
 namespace {
@@ -35,7 +36,7 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
   UncertainPolynomial u;
   for (std::size_t i = 0; i < n.items.size(); ++i) {
     DOB_ASSIGN_OR_RETURN(CoefficientRange c, DecodeCoefficient(n.items[i], pointer + "/" + std::to_string(i), limits));
-    u.ascending.push_back(c);
+    u.ascending.push_back(std::move(c));
   }
   std::reverse(u.ascending.begin(), u.ascending.end());
   return u;
@@ -54,9 +55,10 @@ StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string&
     }
     a.push_back(c.lo);
   }
-  Polynomial p(a);
+  const bool leading_zero = a.back() == 0;
+  Polynomial p(std::move(a));
   if (p.is_zero()) return InvalidArgument("the polynomial is zero", pointer);
-  if (a.back() == 0) {
+  if (leading_zero) {
     return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
                            pointer + "/0");
   }
