@@ -112,8 +112,9 @@ Integer RootBound(const std::vector<Integer>& a) {
 // The positive roots of one primitive integer polynomial of degree ≥ 2 without a root at 0,
 // ascending, refined. One sign variation with p square-free (a modular certificate that p and
 // p' are coprime) means exactly one positive root, and (0, Cauchy bound) isolates it: no
-// kernel call. Otherwise CGAL's kernel isolates all real roots (told when p is known to be
-// square-free, which skips its own square-free factorisation) and the positive ones are kept.
+// kernel call. A quadratic with two sign variations is settled by its discriminant. Otherwise
+// CGAL's kernel isolates all real roots (told when p is known to be square-free, which skips
+// its own square-free factorisation) and the positive ones are kept.
 std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, int sign_variations) {
   std::vector<Integer> derivative;
   derivative.reserve(key.size() - 1);
@@ -122,6 +123,17 @@ std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, in
   std::vector<AlgebraicNumber> out;
   if (sign_variations == 1 && square_free) {
     out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, Rational(0), Rational(RootBound(key))));
+  } else if (key.size() == 3 && sign_variations == 2) {
+    // c + b·x + a·x² with signs +, −, +: both roots positive or none. The discriminant decides;
+    // when positive, the vertex −b/(2a) (where p = −D/(4a) < 0) separates the two roots.
+    const Integer discriminant = key[1] * key[1] - 4 * key[0] * key[2];
+    if (sgn(discriminant) > 0) {
+      const Rational vertex = MakeRational(-key[1], 2 * key[2]);
+      out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, Rational(0), vertex));
+      out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, vertex, Rational(RootBound(key))));
+    } else if (sgn(discriminant) == 0) {
+      out.emplace_back(MakeRational(-key[1], 2 * key[2]));  // the double root
+    }
   } else {
     Kernel& kernel = ThreadKernel();
     std::vector<CGAL::Gmpz> c;
