@@ -7,9 +7,12 @@
 
 namespace dob {
 
-AlgebraicNumber::AlgebraicNumber(const Rational& value)
-    : polynomial_(PrimitivePart(Polynomial(std::vector<Rational>{-value, 1}))), lower_(value), upper_(value) {
-  integer_coefficients_ = PrimitiveIntegerCoefficients(polynomial_);
+AlgebraicNumber::AlgebraicNumber(const Rational& value) : lower_(value), upper_(value) {
+  // q·x − p for value = p/q in lowest terms (q > 0): primitive already, no gcds.
+  integer_coefficients_.reserve(2);
+  integer_coefficients_.push_back(-value.get_num());
+  integer_coefficients_.push_back(value.get_den());
+  polynomial_ = FromIntegerCoefficients(integer_coefficients_);
 }
 
 AlgebraicNumber::AlgebraicNumber(Polynomial polynomial, Rational lower, Rational upper)

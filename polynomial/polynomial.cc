@@ -175,13 +175,22 @@ Polynomial SquareFreePart(const Polynomial& p) {
 std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
   assert(!p.is_zero());
   Integer lcm_den = 1;
-  for (const auto& c : p.coefficients()) mpz_lcm(lcm_den.get_mpz_t(), lcm_den.get_mpz_t(), c.get_den_mpz_t());
+  for (const auto& c : p.coefficients()) {
+    if (mpz_cmp_ui(c.get_den_mpz_t(), 1) != 0) mpz_lcm(lcm_den.get_mpz_t(), lcm_den.get_mpz_t(), c.get_den_mpz_t());
+  }
+  const bool integral = lcm_den == 1;  // the usual case for determinants: no scaling at all
   std::vector<Integer> out;
   out.reserve(p.coefficients().size());
   Integer content = 0;
   for (const auto& c : p.coefficients()) {
-    Integer n = c.get_num() * (lcm_den / c.get_den());
-    mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), n.get_mpz_t());
+    Integer n;
+    if (integral) {
+      n = c.get_num();
+    } else {
+      mpz_divexact(n.get_mpz_t(), lcm_den.get_mpz_t(), c.get_den_mpz_t());
+      mpz_mul(n.get_mpz_t(), n.get_mpz_t(), c.get_num_mpz_t());
+    }
+    if (content != 1) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), n.get_mpz_t());
     out.push_back(std::move(n));
   }
   if (p.leading() < 0) content = -content;
