@@ -83,14 +83,18 @@ namespace {
 // it leaves the interval, stalls or overflows. Only a starting point: the exact iterations and
 // the certificate below decide, so a poor start costs time, never correctness.
 std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Rational& lower, const Rational& upper) {
+  // Coefficients below 2^63 are exact in long double (64-bit significand), so that the estimate
+  // is good to about 2^-60 and one exact Newton step then reaches 1e-32; larger ones go
+  // through double.
   std::vector<long double> c;
   c.reserve(a.size());
   for (const auto& x : a) {
-    const double d = ToDouble(x);
+    const long double d = x.fits_slong_p() ? static_cast<long double>(x.get_si()) : static_cast<long double>(ToDouble(x));
     if (!std::isfinite(d)) return std::nullopt;
     c.push_back(d);
   }
-  const long double lo = ToDouble(lower), hi = ToDouble(upper);
+  // The bounds only keep the iteration in the interval; the exact checks come later.
+  const long double lo = mpq_get_d(lower.get_mpq_t()), hi = mpq_get_d(upper.get_mpq_t());
   long double x = (lo + hi) / 2;
   for (int iteration = 0; iteration < 60; ++iteration) {
     long double v = c.back(), dv = 0;
@@ -103,7 +107,19 @@ std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Ratio
     if (!(next >= lo && next <= hi)) return std::nullopt;
     const bool done = std::abs(next - x) <= 1e-18L * std::abs(next);
     x = next;
-    if (done) return Rational(static_cast<double>(x));
+    if (done) {
+      // x exactly, as a dyadic rational: 63 bits of its significand times a power of two.
+      int exponent = 0;
+      const long double fraction = std::frexp(x, &exponent);  // x = fraction·2^exponent
+      Rational r(static_cast<long>(std::ldexp(fraction, 63)));
+      exponent -= 63;
+      if (exponent >= 0) {
+        mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent));
+      } else {
+        mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-exponent));
+      }
+      return r;
+    }
   }
   return std::nullopt;
 }
@@ -155,11 +171,11 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   };
   const std::optional<Rational> start = FloatingStart(integer_coefficients_, lower_, upper_);
   if (start && sgn(*start) != 0) {
-    // A converged long-double Newton estimate of a simple root, rounded to a double, is within a
-    // few units of 2^-53 (relative) of it: when the width asked for is coarser than about 2^-48
+    // A converged long-double Newton estimate of a simple root is within a few units of 2^-53
+    // (relative) of it: when the width asked for is coarser than about 2^-48
     // (relative), the bracket is tried around it at once — two exact signs, no exact Newton step.
     int exponent = 0;
-    std::frexp(dob::ToDouble(*start), &exponent);  // |start| < 2^exponent
+    std::frexp(mpq_get_d(start->get_mpq_t()), &exponent);  // |start| < 2^exponent (about)
     if (BitsFor(target) <= 50 - exponent && certify(*start)) return true;
   }
   std::vector<Integer> derivative;

@@ -63,12 +63,23 @@ StatusOr<Rational> ParseDecimal(std::string_view text, std::string_view whole,
     return LimitExceeded(Quote(whole) + " has an exponent beyond the limit of ±" +
                          std::to_string(limits.max_exponent));
   }
-  Integer mantissa(digits.empty() ? "0" : digits, 10);
-  Integer power;
-  mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
-  Rational result = exponent >= 0 ? Rational(mantissa * power) : Rational(mantissa, power);
+  Rational result;
+  if (digits.size() <= 18 && exponent >= -18 && exponent <= 0) {
+    // The usual short decimal ("146.44"): mantissa and power of ten in machine words.
+    unsigned long mantissa = 0, power = 1;
+    for (char d : digits) mantissa = mantissa * 10 + static_cast<unsigned long>(d - '0');
+    for (long k = 0; k < -exponent; ++k) power *= 10;
+    mpz_set_ui(result.get_num_mpz_t(), mantissa);
+    mpz_set_ui(result.get_den_mpz_t(), power);
+  } else {
+    Integer mantissa(digits.empty() ? "0" : digits, 10);
+    Integer power;
+    mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+    result = exponent >= 0 ? Rational(mantissa * power) : Rational(mantissa, power);
+  }
   result.canonicalize();
-  return negative ? Rational(-result) : result;
+  if (negative) mpq_neg(result.get_mpq_t(), result.get_mpq_t());
+  return result;
 }
 
 }  // namespace

@@ -74,11 +74,15 @@ class IntegerHull {
     for (int i = 1; i <= degree_; ++i) q_power[static_cast<std::size_t>(i)] = q_power[static_cast<std::size_t>(i - 1)] * q;
     std::vector<Integer> out;
     out.reserve(side.size());
+    Integer term;
     for (const auto& c : side) {
       Integer v = 0, p_power = 1;
       for (std::size_t i = 0; i < c.size(); ++i) {
-        if (c[i] != 0) v += c[i] * p_power * q_power[static_cast<std::size_t>(degree_) - i];
-        if (i + 1 < c.size()) p_power *= p;
+        if (c[i] != 0) {  // in place: no gmpxx temporaries
+          mpz_mul(term.get_mpz_t(), p_power.get_mpz_t(), q_power[static_cast<std::size_t>(degree_) - i].get_mpz_t());
+          mpz_addmul(v.get_mpz_t(), c[i].get_mpz_t(), term.get_mpz_t());
+        }
+        if (i + 1 < c.size()) mpz_mul(p_power.get_mpz_t(), p_power.get_mpz_t(), p.get_mpz_t());
       }
       out.push_back(std::move(v));
     }

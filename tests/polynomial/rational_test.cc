@@ -25,6 +25,20 @@ TEST(ParseRationalTest, DecimalsAreExact) {
   EXPECT_EQ(Parse("123456789012345678901234567890"), Rational(Integer("123456789012345678901234567890")));
 }
 
+// Short decimals take a machine-word path, long ones the big-integer one: both exact, at the
+// seam (18 and 19 digits, 18 fraction digits) and with signs and zeros.
+TEST(ParseRationalTest, ShortAndLongDecimalsAgree) {
+  EXPECT_EQ(Parse("999999999999999999"), Rational(Integer("999999999999999999")));
+  EXPECT_EQ(Parse("9999999999999999999"), Rational(Integer("9999999999999999999")));
+  EXPECT_EQ(Parse("0.000000000000000001"), Rational(Integer(1), Integer("1000000000000000000")));
+  EXPECT_EQ(Parse("0.0000000000000000001"), Rational(Integer(1), Integer("10000000000000000000")));
+  EXPECT_EQ(Parse("-1234567890.12345678"), MakeRational(Integer("-123456789012345678"), Integer("100000000")));
+  EXPECT_EQ(Parse("-0.0"), Rational(0));
+  EXPECT_EQ(Parse("-146.44"), Rational(-3661, 25));
+  EXPECT_EQ(Parse("146.44e-2"), Rational(3661, 2500));
+  EXPECT_EQ(Parse("1.25e1"), Rational(25, 2));
+}
+
 TEST(ParseRationalTest, Fractions) {
   EXPECT_EQ(Parse("1/5"), Rational(1, 5));
   EXPECT_EQ(Parse("-2/4"), Rational(-1, 2));
