@@ -150,6 +150,7 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   // is accepted only if the defining polynomial changes sign across it (it lies inside the
   // isolating interval, so it then isolates the same root).
   const Rational target = width / 4;
+  const double target_hint = mpq_get_d(target.get_mpq_t());
   const long bits = BitsFor(target) + 8;
   // The certificate: x ± 2^-j (dyadic, 2^-j <= target, so the result is at most width/2 wide)
   // inside the isolating interval, with the sign change of the root there.
@@ -192,13 +193,12 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
     const Rational change = abs(next - x);
     x = std::move(next);
     if (change <= target) return certify(x);
-    // Quadratic convergence: x is off by about C·change². Far below the target (C up to 2^8),
-    // the certificate is tried at once, saving the step that would only confirm it; when it
-    // fails the iteration goes on.
-    Rational squared = change * change;
-    mpz_mul_2exp(squared.get_num_mpz_t(), squared.get_num_mpz_t(), 8);
-    squared.canonicalize();
-    if (squared <= target && certify(x)) return true;
+    // Quadratic convergence: x is off by about C·change² with C ~ |p''/2p'| ~ degree/|x|. Far
+    // below the target (a margin of 2^8, estimated in doubles: only a hint), the certificate
+    // is tried at once, saving the step that would only confirm it; when it fails the
+    // iteration goes on.
+    const double c = mpq_get_d(change.get_mpq_t()), at = std::abs(mpq_get_d(x.get_mpq_t()));
+    if (c * c * 256 <= target_hint * std::max(1.0, at) && certify(x)) return true;
   }
   return false;
 }
