@@ -260,27 +260,29 @@ bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>&
 bool CertainlyCoprime(const Polynomial& a, const Polynomial& b) {
   // Each coefficient n/d becomes n·d⁻¹ mod p (a multiple of the primitive integer polynomial, by
   // a unit mod p: the same gcd degree). No certificate when p divides a denominator or a leading
-  // coefficient. Denominators repeat: the last inverse is remembered.
-  u64 last_denominator = 1, last_inverse = 1;
-  bool ok = true;
-  const auto reduce = [&](const Polynomial& p) {
-    std::vector<u64> out;
-    out.reserve(p.coefficients().size());
-    for (const auto& c : p.coefficients()) {
-      const u64 n = static_cast<u64>(mpz_fdiv_ui(c.get_num_mpz_t(), kP));
-      const u64 d = static_cast<u64>(mpz_fdiv_ui(c.get_den_mpz_t(), kP));
-      if (d == 0) ok = false;
-      if (d != last_denominator && d != 0) {
-        last_denominator = d;
-        last_inverse = InverseModP(d);
-      }
-      out.push_back(d == 1 ? n : MulModP(n, last_inverse));
-    }
-    return out;
-  };
+  // coefficient. All the denominators are inverted together (Montgomery's trick: one
+  // exponentiation and three multiplications per coefficient).
   if (a.degree() < 1 || b.degree() < 1) return false;
-  std::vector<u64> x = reduce(a), y = reduce(b);
-  if (!ok || x.back() == 0 || y.back() == 0) return false;
+  const std::size_t na = a.coefficients().size(), total = na + b.coefficients().size();
+  std::vector<u64> numerator(total), prefix(total);
+  u64 running = 1;
+  for (std::size_t i = 0; i < total; ++i) {
+    const Rational& c = i < na ? a.coefficients()[i] : b.coefficients()[i - na];
+    numerator[i] = static_cast<u64>(mpz_fdiv_ui(c.get_num_mpz_t(), kP));
+    const u64 d = static_cast<u64>(mpz_fdiv_ui(c.get_den_mpz_t(), kP));
+    if (d == 0) return false;
+    prefix[i] = running;  // product of the denominators before i
+    running = MulModP(running, d);
+  }
+  u64 inverse = InverseModP(running);  // of the product of all denominators
+  std::vector<u64> x(na), y(total - na);
+  for (std::size_t i = total; i-- > 0;) {
+    const Rational& c = i < na ? a.coefficients()[i] : b.coefficients()[i - na];
+    const u64 d_inverse = MulModP(inverse, prefix[i]);  // 1/d_i
+    inverse = MulModP(inverse, static_cast<u64>(mpz_fdiv_ui(c.get_den_mpz_t(), kP)));
+    (i < na ? x[i] : y[i - na]) = MulModP(numerator[i], d_inverse);
+  }
+  if (x.back() == 0 || y.back() == 0) return false;
   return CoprimeModP(std::move(x), std::move(y));
 }
 
