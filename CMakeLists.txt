@@ -20,6 +20,7 @@ option(DOB_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(DOB_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; implies DOB_SANITIZE)" OFF)
 
 find_package(PkgConfig REQUIRED)
+find_package(Boost 1.74 REQUIRED)                # header-only: small_vector (polynomial/multi_polynomial.h)
 find_package(CGAL 5.5 REQUIRED)                 # header-only; only polynomial/real_roots.cc includes it
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)

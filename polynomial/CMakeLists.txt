@@ -5,7 +5,7 @@ add_library(dob_polynomial
   bivariate.cc elimination.cc)
 add_library(dob::polynomial ALIAS dob_polynomial)
 target_include_directories(dob_polynomial PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dob_polynomial PUBLIC PkgConfig::GMP PRIVATE CGAL::CGAL PkgConfig::MPFR ${MPFI_LIBRARY})
+target_link_libraries(dob_polynomial PUBLIC PkgConfig::GMP Boost::headers PRIVATE CGAL::CGAL PkgConfig::MPFR ${MPFI_LIBRARY})
 target_compile_definitions(dob_polynomial PRIVATE CGAL_USE_MPFI)
 # CGAL headers trip GCC 12 use-after-free false positives in its handle classes.
 set_source_files_properties(real_roots.cc elimination.cc PROPERTIES COMPILE_OPTIONS "-Wno-use-after-free")

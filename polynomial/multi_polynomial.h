@@ -6,6 +6,8 @@
 // coefficient, so the zero polynomial has no terms and equality is structural.
 #pragma once
 
+#include <boost/container/small_vector.hpp>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -16,7 +18,9 @@ namespace dob {
 
 class MultiPolynomial {
  public:
-  using Exponents = std::vector<int>;  // one entry per variable
+  // One entry per variable. Held inline up to 16 variables (s, g0 and 14 parameters: beyond
+  // every default limit) so that a term's key costs no allocation; longer ones spill to the heap.
+  using Exponents = boost::container::small_vector<int, 16>;
 
   explicit MultiPolynomial(int num_variables = 0) : num_variables_(num_variables) {}
   static MultiPolynomial Constant(int num_variables, const Rational& c);

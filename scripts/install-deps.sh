@@ -2,7 +2,7 @@
 # Installs the Debian bookworm packages dob-robust needs, only those missing.
 # Non-interactive; uses sudo when not root. Usage: scripts/install-deps.sh [--with-load]
 set -euo pipefail
-packages=(build-essential cmake pkg-config libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
+packages=(build-essential cmake pkg-config libboost-dev libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
           libnlopt-cxx-dev coinor-libipopt-dev libcpp-httplib-dev nlohmann-json3-dev libgtest-dev
           libbenchmark-dev libgoogle-perftools-dev curl
           chromium fonts-dejavu-core pngquant)  # the dashboard test (tests/dashboard): browser, font, PNG size
