@@ -194,11 +194,11 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
     x = std::move(next);
     if (change <= target) return certify(x);
     // Quadratic convergence: x is off by about C·change² with C ~ |p''/2p'| ~ degree/|x|. Far
-    // below the target (a margin of 2^8, estimated in doubles: only a hint), the certificate
+    // below the target (a margin of 16, estimated in doubles: only a hint), the certificate
     // is tried at once, saving the step that would only confirm it; when it fails the
     // iteration goes on.
     const double c = mpq_get_d(change.get_mpq_t()), at = std::abs(mpq_get_d(x.get_mpq_t()));
-    if (c * c * 256 <= target_hint * std::max(1.0, at) && certify(x)) return true;
+    if (c * c * 16 <= target_hint * std::max(1.0, at) && certify(x)) return true;
   }
   return false;
 }

@@ -71,31 +71,46 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
   return det;
 }
 
-std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& scaled, int k) {
-  const int n = static_cast<int>(scaled.size()) - 1;
-  assert(k >= 1 && k <= n);
-  int d = 0;
-  for (const auto& c : scaled) d = std::max(d, static_cast<int>(c.size()) - 1);
-  // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
+std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k, int d) {
   const int last = k * d;
-  std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
-  std::vector<Integer> at(scaled.size());
-  std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
-  for (int x = 0; x <= last; ++x) {
-    for (std::size_t j = 0; j < scaled.size(); ++j) {
-      Integer& v = at[j];  // Horner, in place
-      v = 0;
-      for (auto c = scaled[j].rbegin(); c != scaled[j].rend(); ++c) {
+  std::vector<std::vector<Integer>> out(ascending.size(), std::vector<Integer>(static_cast<std::size_t>(last) + 1));
+  for (std::size_t j = 0; j < ascending.size(); ++j) {
+    for (int x = 0; x <= last; ++x) {
+      Integer& v = out[j][static_cast<std::size_t>(x)];  // Horner, in place
+      for (auto c = ascending[j].rbegin(); c != ascending[j].rend(); ++c) {
         mpz_mul_si(v.get_mpz_t(), v.get_mpz_t(), x);
         mpz_add(v.get_mpz_t(), v.get_mpz_t(), c->get_mpz_t());
       }
     }
+  }
+  return out;
+}
+
+std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& scaled, int k) {
+  assert(k >= 1 && k <= static_cast<int>(scaled.size()) - 1);
+  int d = 0;
+  for (const auto& c : scaled) d = std::max(d, static_cast<int>(c.size()) - 1);
+  const std::vector<std::vector<Integer>> values = ValuesAtNodes(scaled, k, d);
+  std::vector<const std::vector<Integer>*> pointers;
+  pointers.reserve(values.size());
+  for (const auto& v : values) pointers.push_back(&v);
+  return ScaledHurwitzDeterminantFromValues(pointers, k, d);
+}
+
+std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values, int k, int d) {
+  const int n = static_cast<int>(values.size()) - 1;
+  assert(k >= 1 && k <= n);
+  // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
+  const int last = k * d;
+  std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
+  std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
+  for (int x = 0; x <= last; ++x) {
     for (int i = 1; i <= k; ++i) {
       for (int j = 1; j <= k; ++j) {
         const int index = n - 2 * j + i;
         Integer& entry = m[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j - 1)];
         if (index >= 0 && index <= n) {
-          entry = at[static_cast<std::size_t>(index)];
+          entry = (*values[static_cast<std::size_t>(index)])[static_cast<std::size_t>(x)];
         } else {
           entry = 0;
         }

@@ -33,6 +33,16 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k);
 // any rational arithmetic. For callers that only need where Δ_k vanishes.
 std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& ascending, int k);
 
+// The values of integer polynomials (each ascending in g0, degree ≤ d) at g0 = 0, 1, …, k·d:
+// out[j][x] = ascending[j](x). With ScaledHurwitzDeterminantFromValues, callers that build
+// several polynomials from the same coefficients (the four Kharitonov polynomials of an interval
+// hull take each coefficient from one of two bounds) evaluate every coefficient once.
+std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k, int d);
+
+// ScaledHurwitzDeterminant from the coefficients' node values (values[j] for coefficient j,
+// ascending in s, each of size k·d + 1, from ValuesAtNodes with the same k and d): N!·Δ_k.
+std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values, int k, int d);
+
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with
 // the Routh array (a zero in its first column means "not Hurwitz"), fraction-free in integers
 // (each row scaled by the previous Hurwitz minor, so divisions are exact). Degree 0 (a non-zero

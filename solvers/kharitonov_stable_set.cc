@@ -52,8 +52,21 @@ class IntegerHull {
     hi_ = scale(bounds.hi);
   }
 
-  // Kharitonov polynomial `label` with integer coefficient polynomials in g0 (the hull's scale).
-  std::vector<std::vector<Integer>> Kharitonov(KharitonovLabel label) const { return KharitonovPolynomial(lo_, hi_, label); }
+  // N!·Δ_k of Kharitonov polynomial `label` (integer coefficient polynomials in g0, the hull's
+  // scale): every bound is evaluated at the interpolation nodes once, for all four labels.
+  std::vector<Integer> ScaledHurwitzDeterminant(KharitonovLabel label, int k) {
+    if (values_k_ != k) {
+      lo_values_ = ValuesAtNodes(lo_, k, degree_);
+      hi_values_ = ValuesAtNodes(hi_, k, degree_);
+      values_k_ = k;
+    }
+    std::vector<const std::vector<Integer>*> values;
+    values.reserve(lo_.size());
+    for (std::size_t j = 0; j < lo_.size(); ++j) {
+      values.push_back(TakesUpperBound(label, static_cast<int>(j)) ? &hi_values_[j] : &lo_values_[j]);
+    }
+    return ScaledHurwitzDeterminantFromValues(values, k, degree_);
+  }
 
   bool AllKharitonovHurwitz(const Rational& g0) const {
     const std::vector<Integer> lo = At(lo_, g0), hi = At(hi_, g0);
@@ -91,6 +104,8 @@ class IntegerHull {
 
   int degree_ = 0;
   std::vector<std::vector<Integer>> lo_, hi_;
+  int values_k_ = 0;  // the k the node values below are for (0: none yet)
+  std::vector<std::vector<Integer>> lo_values_, hi_values_;
 };
 
 }  // namespace
@@ -143,7 +158,7 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
         // One piece (the usual case): a positive multiple of Δ_{n−1} from the hull's integer
         // form — its roots are all the sweep needs — without rational arithmetic.
         add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1,
-            single_piece ? FromIntegerCoefficients(ScaledHurwitzDeterminant(single_piece->Kharitonov(label), n - 1))
+            single_piece ? FromIntegerCoefficients(single_piece->ScaledHurwitzDeterminant(label, n - 1))
                          : HurwitzDeterminant(KharitonovPolynomial(bounds.lo, bounds.hi, label), n - 1));
       }
     }
