@@ -103,8 +103,37 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
   const int last = k * d;
   std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
-  std::vector<std::vector<Integer>> m(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
+  std::vector<std::vector<Integer>> m;
+  // Δ_{n−1} for n = 3, 4, 5 in closed form (the Hurwitz matrix is mostly zeros there):
+  //   n = 3: a2·a1 − a3·a0
+  //   n = 4: a3·(a2·a1 − a3·a0) − a4·a1²
+  //   n = 5: (a4·a3 − a5·a2)(a2·a1 − a3·a0) − (a4·a1 − a5·a0)²
+  // a handful of multiplications instead of a (n−1)×(n−1) elimination; other k and n use it.
+  const bool closed_form = k == n - 1 && n >= 3 && n <= 5;
+  if (!closed_form) m.assign(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
+  Integer t1, t2, t3;
   for (int x = 0; x <= last; ++x) {
+    if (closed_form) {
+      const auto a = [&](int index) { return (*values[static_cast<std::size_t>(index)])[static_cast<std::size_t>(x)].get_mpz_t(); };
+      mpz_ptr out = f[static_cast<std::size_t>(x)].get_mpz_t();
+      mpz_mul(t2.get_mpz_t(), a(2), a(1));  // a2·a1 − a3·a0
+      mpz_submul(t2.get_mpz_t(), a(3), a(0));
+      if (n == 3) {
+        mpz_swap(out, t2.get_mpz_t());
+      } else if (n == 4) {
+        mpz_mul(out, a(3), t2.get_mpz_t());
+        mpz_mul(t1.get_mpz_t(), a(1), a(1));
+        mpz_submul(out, a(4), t1.get_mpz_t());
+      } else {
+        mpz_mul(t1.get_mpz_t(), a(4), a(3));  // a4·a3 − a5·a2
+        mpz_submul(t1.get_mpz_t(), a(5), a(2));
+        mpz_mul(t3.get_mpz_t(), a(4), a(1));  // a4·a1 − a5·a0
+        mpz_submul(t3.get_mpz_t(), a(5), a(0));
+        mpz_mul(out, t1.get_mpz_t(), t2.get_mpz_t());
+        mpz_submul(out, t3.get_mpz_t(), t3.get_mpz_t());
+      }
+      continue;
+    }
     for (int i = 1; i <= k; ++i) {
       for (int j = 1; j <= k; ++j) {
         const int index = n - 2 * j + i;

@@ -93,6 +93,36 @@ TEST(HurwitzDeterminantTest, ScaledIntegerForm) {
   for (int i = 0; i <= expected.degree(); ++i) EXPECT_EQ(Rational(d3[static_cast<std::size_t>(i)]), expected.coefficient(i));
 }
 
+// Δ_{n−1} in closed form for n = 3, 4, 5 (and by elimination for n = 6) against the pointwise
+// Bareiss determinant, on random integer coefficient polynomials in g, at non-node points.
+TEST(HurwitzDeterminantTest, ScaledClosedFormsAgreeWithElimination) {
+  unsigned state = 4242;
+  const auto next = [&state](int bound) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<int>((state >> 8) % static_cast<unsigned>(2 * bound + 1)) - bound;
+  };
+  for (int n = 3; n <= 6; ++n) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const int d = 1 + trial % 2;
+      std::vector<std::vector<Integer>> a(static_cast<std::size_t>(n) + 1);
+      for (auto& c : a) {
+        for (int i = 0; i <= d; ++i) c.emplace_back(next(30));
+      }
+      const int k = n - 1;
+      const std::vector<Integer> u = ScaledHurwitzDeterminant(a, k);
+      Integer factorial;
+      mpz_fac_ui(factorial.get_mpz_t(), static_cast<unsigned long>(k * d));
+      for (const Rational& g : {Rational(1, 3), Rational(-7, 2), Rational(5), Rational(11, 4)}) {
+        std::vector<Rational> at;
+        for (const auto& c : a) at.push_back(FromIntegerCoefficients(c).Evaluate(g));
+        Rational value = 0;
+        for (std::size_t i = u.size(); i-- > 0;) value = value * g + Rational(u[i]);
+        EXPECT_EQ(value, HurwitzDeterminant(at, k) * Rational(factorial)) << "n = " << n << ", trial " << trial;
+      }
+    }
+  }
+}
+
 TEST(IsHurwitzTest, KnownRootSets) {
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -1, -1, -1, -1})));          // (s+1)^5
   EXPECT_TRUE(IsHurwitz(FromRoots({-1, -2, -3})));
