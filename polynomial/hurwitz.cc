@@ -222,6 +222,30 @@ bool IsHurwitz(std::vector<Integer> b) {
     if (sgn(c) != sign) return false;
     if (sign < 0) c = -c;
   }
+  if (n <= 2) return true;  // positive coefficients suffice up to degree 2
+  if (n <= 5) {
+    // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
+    // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2. The closed
+    // forms are those of ScaledHurwitzDeterminantFromValues; a few multiplications in all.
+    Integer t1, t2, t3, delta;
+    mpz_mul(t2.get_mpz_t(), b[2].get_mpz_t(), b[1].get_mpz_t());  // a2·a1 − a3·a0
+    mpz_submul(t2.get_mpz_t(), b[3].get_mpz_t(), b[0].get_mpz_t());
+    if (n == 3) return sgn(t2) > 0;
+    if (n == 4) {
+      mpz_mul(delta.get_mpz_t(), b[3].get_mpz_t(), t2.get_mpz_t());
+      mpz_mul(t1.get_mpz_t(), b[1].get_mpz_t(), b[1].get_mpz_t());
+      mpz_submul(delta.get_mpz_t(), b[4].get_mpz_t(), t1.get_mpz_t());
+      return sgn(delta) > 0;
+    }
+    mpz_mul(t1.get_mpz_t(), b[4].get_mpz_t(), b[3].get_mpz_t());  // Δ_2 = a4·a3 − a5·a2
+    mpz_submul(t1.get_mpz_t(), b[5].get_mpz_t(), b[2].get_mpz_t());
+    if (sgn(t1) <= 0) return false;
+    mpz_mul(t3.get_mpz_t(), b[4].get_mpz_t(), b[1].get_mpz_t());  // a4·a1 − a5·a0
+    mpz_submul(t3.get_mpz_t(), b[5].get_mpz_t(), b[0].get_mpz_t());
+    mpz_mul(delta.get_mpz_t(), t1.get_mpz_t(), t2.get_mpz_t());
+    mpz_submul(delta.get_mpz_t(), t3.get_mpz_t(), t3.get_mpz_t());
+    return sgn(delta) > 0;
+  }
   // The Routh array in integers, fraction-free: row F_k = Δ_{k−1}·R_k of the rational array R
   // (Δ_0 = Δ_{−1} = 1), so that F_k[0] = Δ_k and
   // F_{k+1}[i] = (F_k[0]·F_{k−1}[i+1] − F_{k−1}[0]·F_k[i+1]) / Δ_{k−2}, an exact division (the
