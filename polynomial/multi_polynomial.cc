@@ -81,9 +81,9 @@ MultiPolynomial operator*(const MultiPolynomial& a, const MultiPolynomial& b) {
       for (std::size_t i = 0; i < e.size(); ++i) e[i] = ea[i] + eb[i];
       auto [it, inserted] = p.terms_.try_emplace(e);
       if (inserted) {
-        mpq_mul(it->second.get_mpq_t(), ca.get_mpq_t(), cb.get_mpq_t());
+        MultiplyInto(it->second, ca, cb);
       } else {
-        mpq_mul(product.get_mpq_t(), ca.get_mpq_t(), cb.get_mpq_t());
+        MultiplyInto(product, ca, cb);
         mpq_add(it->second.get_mpq_t(), it->second.get_mpq_t(), product.get_mpq_t());
         if (it->second == 0) p.terms_.erase(it);
       }

@@ -58,7 +58,7 @@ Polynomial& Polynomial::AddMultiple(const Polynomial& p, const Rational& c) {
   if (p.coefficients_.size() > coefficients_.size()) coefficients_.resize(p.coefficients_.size());
   Rational term;
   for (std::size_t k = 0; k < p.coefficients_.size(); ++k) {
-    mpq_mul(term.get_mpq_t(), p.coefficients_[k].get_mpq_t(), c.get_mpq_t());
+    MultiplyInto(term, p.coefficients_[k], c);
     mpq_add(coefficients_[k].get_mpq_t(), coefficients_[k].get_mpq_t(), term.get_mpq_t());
   }
   Trim();
@@ -75,9 +75,14 @@ Polynomial& Polynomial::operator-=(const Polynomial& other) {
 Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   if (a.is_zero() || b.is_zero()) return {};
   std::vector<Rational> c(a.coefficients_.size() + b.coefficients_.size() - 1);
+  Rational term;
   for (std::size_t i = 0; i < a.coefficients_.size(); ++i) {
     if (a.coefficients_[i] == 0) continue;
-    for (std::size_t j = 0; j < b.coefficients_.size(); ++j) c[i + j] += a.coefficients_[i] * b.coefficients_[j];
+    for (std::size_t j = 0; j < b.coefficients_.size(); ++j) {
+      if (b.coefficients_[j] == 0) continue;
+      MultiplyInto(term, a.coefficients_[i], b.coefficients_[j]);
+      mpq_add(c[i + j].get_mpq_t(), c[i + j].get_mpq_t(), term.get_mpq_t());
+    }
   }
   return Polynomial(std::move(c));
 }

@@ -39,6 +39,25 @@ TEST(ParseRationalTest, ShortAndLongDecimalsAgree) {
   EXPECT_EQ(Parse("1.25e1"), Rational(25, 2));
 }
 
+// MultiplyInto's shortcuts (integers, a factor 1) give mpq_mul's canonical result.
+TEST(RationalTest, MultiplyIntoMatchesMpqMul) {
+  const std::vector<Rational> values = {Rational(0), Rational(1), Rational(-1), Rational(7), Rational(-12),
+                                        Rational(3, 4), Rational(-5, 6), Rational(27, 2), Rational(1, 3),
+                                        Rational(Integer("123456789012345678901234567890"))};
+  for (const auto& a : values) {
+    for (const auto& b : values) {
+      Rational out(99), expected;
+      MultiplyInto(out, a, b);
+      mpq_mul(expected.get_mpq_t(), a.get_mpq_t(), b.get_mpq_t());
+      EXPECT_EQ(out, expected) << a << " * " << b;
+      EXPECT_EQ(mpz_cmp_ui(out.get_den_mpz_t(), 0) > 0, true);
+      Rational canonical = out;
+      canonical.canonicalize();
+      EXPECT_TRUE(mpq_equal(canonical.get_mpq_t(), out.get_mpq_t())) << a << " * " << b;
+    }
+  }
+}
+
 TEST(ParseRationalTest, Fractions) {
   EXPECT_EQ(Parse("1/5"), Rational(1, 5));
   EXPECT_EQ(Parse("-2/4"), Rational(-1, 2));
