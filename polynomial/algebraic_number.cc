@@ -79,8 +79,8 @@ long BitsFor(const Rational& w) {
 
 namespace {
 
-// A double start for Newton's method: Newton in long double from the midpoint, or nullopt when
-// it leaves the interval, stalls or overflows. Only a starting point: the exact iterations and
+// A start for Newton's method: safeguarded Newton in long double from the midpoint, or nullopt
+// when it overflows or does not converge. Only a starting point: the exact iterations and
 // the certificate below decide, so a poor start costs time, never correctness.
 std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Rational& lower, const Rational& upper) {
   // Coefficients below 2^63 are exact in long double (64-bit significand), so that the estimate
@@ -93,19 +93,34 @@ std::optional<Rational> FloatingStart(const std::vector<Integer>& a, const Ratio
     if (!std::isfinite(d)) return std::nullopt;
     c.push_back(d);
   }
-  // The bounds only keep the iteration in the interval; the exact checks come later.
-  const long double lo = mpq_get_d(lower.get_mpq_t()), hi = mpq_get_d(upper.get_mpq_t());
-  long double x = (lo + hi) / 2;
-  for (int iteration = 0; iteration < 60; ++iteration) {
+  // Safeguarded Newton: a floating bracket [left, right] around the sign change shrinks with every
+  // iterate, and a step that would leave it bisects instead — so wide intervals (the one-root
+  // shortcut's (0, bound)) converge too. Floating signs may be wrong near the root; the exact
+  // certificate decides afterwards.
+  const auto value = [&c](long double x, long double* derivative) {
     long double v = c.back(), dv = 0;
     for (std::size_t i = c.size() - 1; i-- > 0;) {
       dv = dv * x + v;
       v = v * x + c[i];
     }
-    if (!std::isfinite(v) || !std::isfinite(dv) || dv == 0) return std::nullopt;
-    const long double next = x - v / dv;
-    if (!(next >= lo && next <= hi)) return std::nullopt;
-    const bool done = std::abs(next - x) <= 1e-18L * std::abs(next);
+    *derivative = dv;
+    return v;
+  };
+  long double left = mpq_get_d(lower.get_mpq_t()), right = mpq_get_d(upper.get_mpq_t()), unused = 0;
+  const bool negative_at_a = value(left, &unused) < 0;
+  long double x = (left + right) / 2;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    long double dv = 0;
+    const long double v = value(x, &dv);
+    if (!std::isfinite(v) || !std::isfinite(dv)) return std::nullopt;
+    if ((v < 0) == negative_at_a) {
+      left = x;
+    } else {
+      right = x;
+    }
+    long double next = dv != 0 ? x - v / dv : (left + right) / 2;
+    if (!(next > left && next < right)) next = (left + right) / 2;
+    const bool done = v == 0 || std::abs(next - x) <= 1e-18L * std::abs(next);
     x = next;
     if (done) {
       // x exactly, as a dyadic rational: 63 bits of its significand times a power of two.

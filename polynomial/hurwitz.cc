@@ -75,11 +75,18 @@ std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<In
   const int last = k * d;
   std::vector<std::vector<Integer>> out(ascending.size(), std::vector<Integer>(static_cast<std::size_t>(last) + 1));
   for (std::size_t j = 0; j < ascending.size(); ++j) {
+    const std::vector<Integer>& c = ascending[j];
+    if (c.empty()) continue;  // the zero polynomial: zeros
     for (int x = 0; x <= last; ++x) {
-      Integer& v = out[j][static_cast<std::size_t>(x)];  // Horner, in place
-      for (auto c = ascending[j].rbegin(); c != ascending[j].rend(); ++c) {
+      Integer& v = out[j][static_cast<std::size_t>(x)];  // Horner, in place, from the top
+      if (x == 0) {
+        v = c.front();
+        continue;
+      }
+      v = c.back();
+      for (std::size_t i = c.size() - 1; i-- > 0;) {
         mpz_mul_si(v.get_mpz_t(), v.get_mpz_t(), x);
-        mpz_add(v.get_mpz_t(), v.get_mpz_t(), c->get_mpz_t());
+        mpz_add(v.get_mpz_t(), v.get_mpz_t(), c[i].get_mpz_t());
       }
     }
   }

@@ -70,17 +70,22 @@ Polynomial WithoutRootAtZero(const Polynomial& p) {
   return Polynomial(std::vector<Rational>(a.begin() + static_cast<std::ptrdiff_t>(j), a.end()));
 }
 
-// Roots are refined as soon as they are found, to 2^-48 of the width they were found with: one
-// certified double-precision bracket (AlgebraicNumber::RefineToWidth), after which almost every
+// Roots are refined as soon as they are found, to 2^-48 of the width they were found with (but
+// not below 2^-46 of their size): one certified double-precision bracket (AlgebraicNumber::RefineToWidth), after which almost every
 // comparison and the gap samples are decided by the intervals alone, without the kernel's
 // refinement by bisection (the encoder refines the numbers it prints further, itself).
 constexpr unsigned long kRefinedBits = 48;
 
 void RefineFound(AlgebraicNumber& x) {
   if (x.is_rational()) return;
-  Rational width = x.upper() - x.lower();
+  // Never finer than 2^-46 of the root itself (positive roots: |x| > lower): that is what the
+  // double-precision bracket certifies in one step, and enough to tell roots apart.
+  Rational width = x.upper() - x.lower(), relative = abs(x.lower());
   mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), kRefinedBits);
   width.canonicalize();
+  mpz_mul_2exp(relative.get_den_mpz_t(), relative.get_den_mpz_t(), kRefinedBits - 2);
+  relative.canonicalize();
+  if (relative > width) width = std::move(relative);
   x.RefineToWidth(width);
   // A rational root p/q (lowest terms) of a primitive integer polynomial has q | a_n, so a_n·x
   // is an integer: once the interval is narrower than 1/(2·a_n), rounding a_n·x at its middle
