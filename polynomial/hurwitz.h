@@ -45,8 +45,10 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
 
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with
 // the Routh array (a zero in its first column means "not Hurwitz"), fraction-free in integers
-// (each row scaled by the previous Hurwitz minor, so divisions are exact). Degree 0 (a non-zero
-// constant) counts as Hurwitz: it has no roots. Cost O(n^2) integer operations.
+// (each row scaled by the previous Hurwitz minor, so divisions are exact); for degrees 3–5, once
+// every coefficient has the leading one's sign, by Liénard–Chipart (Δ_{n−1} > 0, and Δ_2 > 0 for
+// n = 5, in closed form). Degree 0 (a non-zero constant) counts as Hurwitz: it has no roots.
+// Cost O(n^2) integer operations.
 bool IsHurwitz(const std::vector<Rational>& ascending);
 // The same test for integer coefficients (no scaling needed), e.g. a family member evaluated
 // homogeneously at a rational point. Cost O(n^2) integer operations of growing size.

@@ -42,11 +42,15 @@ class RootIsolationCache {
 
 // Isolates every positive real root of every input. Zero polynomials and constants contribute
 // no roots (a zero polynomial is the caller's business: it vanishes everywhere). Fails only on
-// an internal library fault (InternalError). Cost: CGAL's Descartes isolation per distinct
-// input (one whose coefficients never change sign has no positive root and is skipped: Descartes'
-// rule of signs) plus O(r log r) exact comparisons for r roots. Gap samples are the simplest
-// rationals between disjoint isolating intervals (short numbers make the callers' tests cheap).
-// `cache` (optional) is consulted and filled.
+// an internal library fault (InternalError). Cost per distinct input: nothing when its
+// coefficients never change sign (Descartes' rule of signs: no positive root); one certified
+// Newton bracket when they change sign once and it is square-free (exactly one positive root,
+// isolated by 0 and Cauchy's bound), or for a quadratic with two sign changes (its
+// discriminant decides); otherwise CGAL's Descartes isolation. Then O(r log r) comparisons for
+// r roots, almost all decided by the refined intervals (relative width about 2^-46). Rational
+// roots with small denominators come back rational. Gap samples are the simplest rationals
+// between disjoint isolating intervals (short numbers make the callers' tests cheap). `cache`
+// (optional) is consulted and filled.
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials,
                                                RootIsolationCache* cache = nullptr);
 // The same for polynomials held elsewhere (no copies; none may be null).
