@@ -33,6 +33,34 @@ Integer Determinant(std::vector<std::vector<Integer>>& m) {
   return sign * m[n - 1][n - 1];
 }
 
+// Δ_{n−1} of a_0..a_n for n = 3, 4, 5 in closed form (the Hurwitz matrix is mostly zeros there):
+//   n = 3: a2·a1 − a3·a0
+//   n = 4: a3·(a2·a1 − a3·a0) − a4·a1²
+//   n = 5: (a4·a3 − a5·a2)(a2·a1 − a3·a0) − (a4·a1 − a5·a0)²
+// a handful of multiplications instead of an (n−1)×(n−1) elimination. For n = 5, `delta2`
+// (optional) receives Δ_2 = a4·a3 − a5·a2 on the way.
+void LastHurwitzMinor(const mpz_srcptr* a, int n, mpz_ptr out, mpz_ptr delta2 = nullptr) {
+  assert(n >= 3 && n <= 5);
+  Integer t1, t2, t3;
+  mpz_mul(t2.get_mpz_t(), a[2], a[1]);  // a2·a1 − a3·a0
+  mpz_submul(t2.get_mpz_t(), a[3], a[0]);
+  if (n == 3) {
+    mpz_swap(out, t2.get_mpz_t());
+  } else if (n == 4) {
+    mpz_mul(out, a[3], t2.get_mpz_t());
+    mpz_mul(t1.get_mpz_t(), a[1], a[1]);
+    mpz_submul(out, a[4], t1.get_mpz_t());
+  } else {
+    mpz_mul(t1.get_mpz_t(), a[4], a[3]);  // a4·a3 − a5·a2
+    mpz_submul(t1.get_mpz_t(), a[5], a[2]);
+    mpz_mul(t3.get_mpz_t(), a[4], a[1]);  // a4·a1 − a5·a0
+    mpz_submul(t3.get_mpz_t(), a[5], a[0]);
+    mpz_mul(out, t1.get_mpz_t(), t2.get_mpz_t());
+    mpz_submul(out, t3.get_mpz_t(), t3.get_mpz_t());
+    if (delta2 != nullptr) mpz_set(delta2, t1.get_mpz_t());
+  }
+}
+
 }  // namespace
 
 std::vector<std::vector<Rational>> HurwitzMatrix(const std::vector<Rational>& a) {
@@ -111,34 +139,13 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   const int last = k * d;
   std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
   std::vector<std::vector<Integer>> m;
-  // Δ_{n−1} for n = 3, 4, 5 in closed form (the Hurwitz matrix is mostly zeros there):
-  //   n = 3: a2·a1 − a3·a0
-  //   n = 4: a3·(a2·a1 − a3·a0) − a4·a1²
-  //   n = 5: (a4·a3 − a5·a2)(a2·a1 − a3·a0) − (a4·a1 − a5·a0)²
-  // a handful of multiplications instead of a (n−1)×(n−1) elimination; other k and n use it.
-  const bool closed_form = k == n - 1 && n >= 3 && n <= 5;
+  const bool closed_form = k == n - 1 && n >= 3 && n <= 5;  // LastHurwitzMinor
   if (!closed_form) m.assign(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
-  Integer t1, t2, t3;
   for (int x = 0; x <= last; ++x) {
     if (closed_form) {
-      const auto a = [&](int index) { return (*values[static_cast<std::size_t>(index)])[static_cast<std::size_t>(x)].get_mpz_t(); };
-      mpz_ptr out = f[static_cast<std::size_t>(x)].get_mpz_t();
-      mpz_mul(t2.get_mpz_t(), a(2), a(1));  // a2·a1 − a3·a0
-      mpz_submul(t2.get_mpz_t(), a(3), a(0));
-      if (n == 3) {
-        mpz_swap(out, t2.get_mpz_t());
-      } else if (n == 4) {
-        mpz_mul(out, a(3), t2.get_mpz_t());
-        mpz_mul(t1.get_mpz_t(), a(1), a(1));
-        mpz_submul(out, a(4), t1.get_mpz_t());
-      } else {
-        mpz_mul(t1.get_mpz_t(), a(4), a(3));  // a4·a3 − a5·a2
-        mpz_submul(t1.get_mpz_t(), a(5), a(2));
-        mpz_mul(t3.get_mpz_t(), a(4), a(1));  // a4·a1 − a5·a0
-        mpz_submul(t3.get_mpz_t(), a(5), a(0));
-        mpz_mul(out, t1.get_mpz_t(), t2.get_mpz_t());
-        mpz_submul(out, t3.get_mpz_t(), t3.get_mpz_t());
-      }
+      mpz_srcptr a[6];
+      for (int j = 0; j <= n; ++j) a[j] = (*values[static_cast<std::size_t>(j)])[static_cast<std::size_t>(x)].get_mpz_t();
+      LastHurwitzMinor(a, n, f[static_cast<std::size_t>(x)].get_mpz_t());
       continue;
     }
     for (int i = 1; i <= k; ++i) {
@@ -232,26 +239,12 @@ bool IsHurwitz(std::vector<Integer> b) {
   if (n <= 2) return true;  // positive coefficients suffice up to degree 2
   if (n <= 5) {
     // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
-    // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2. The closed
-    // forms are those of ScaledHurwitzDeterminantFromValues; a few multiplications in all.
-    Integer t1, t2, t3, delta;
-    mpz_mul(t2.get_mpz_t(), b[2].get_mpz_t(), b[1].get_mpz_t());  // a2·a1 − a3·a0
-    mpz_submul(t2.get_mpz_t(), b[3].get_mpz_t(), b[0].get_mpz_t());
-    if (n == 3) return sgn(t2) > 0;
-    if (n == 4) {
-      mpz_mul(delta.get_mpz_t(), b[3].get_mpz_t(), t2.get_mpz_t());
-      mpz_mul(t1.get_mpz_t(), b[1].get_mpz_t(), b[1].get_mpz_t());
-      mpz_submul(delta.get_mpz_t(), b[4].get_mpz_t(), t1.get_mpz_t());
-      return sgn(delta) > 0;
-    }
-    mpz_mul(t1.get_mpz_t(), b[4].get_mpz_t(), b[3].get_mpz_t());  // Δ_2 = a4·a3 − a5·a2
-    mpz_submul(t1.get_mpz_t(), b[5].get_mpz_t(), b[2].get_mpz_t());
-    if (sgn(t1) <= 0) return false;
-    mpz_mul(t3.get_mpz_t(), b[4].get_mpz_t(), b[1].get_mpz_t());  // a4·a1 − a5·a0
-    mpz_submul(t3.get_mpz_t(), b[5].get_mpz_t(), b[0].get_mpz_t());
-    mpz_mul(delta.get_mpz_t(), t1.get_mpz_t(), t2.get_mpz_t());
-    mpz_submul(delta.get_mpz_t(), t3.get_mpz_t(), t3.get_mpz_t());
-    return sgn(delta) > 0;
+    // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2.
+    mpz_srcptr a[6];
+    for (std::size_t j = 0; j <= n; ++j) a[j] = b[j].get_mpz_t();
+    Integer delta, delta2;
+    LastHurwitzMinor(a, static_cast<int>(n), delta.get_mpz_t(), delta2.get_mpz_t());
+    return sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);
   }
   // The Routh array in integers, fraction-free: row F_k = Δ_{k−1}·R_k of the rational array R
   // (Δ_0 = Δ_{−1} = 1), so that F_k[0] = Δ_k and
