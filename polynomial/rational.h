@@ -51,9 +51,8 @@ double ToDouble(const Integer& n);  // the nearest double, as for a Rational
 // Cost: one step per partial quotient of the bounds.
 Rational SimplestBetween(const Rational& a, const Rational& b);
 
-// out = a·b (out may alias neither), skipping mpq_mul's gcds when an operand is an integer and
-// the other's denominator is 1, or an operand is 1: the symbolic products of the loop
-// construction are mostly such.
+// out = a·b (out may alias neither), skipping mpq_mul's gcds when both operands are integers or
+// one of them is 1: the symbolic products of the loop construction are mostly such.
 inline void MultiplyInto(Rational& out, const Rational& a, const Rational& b) {
   const bool a_integer = mpz_cmp_ui(a.get_den_mpz_t(), 1) == 0, b_integer = mpz_cmp_ui(b.get_den_mpz_t(), 1) == 0;
   if (a_integer && b_integer) {

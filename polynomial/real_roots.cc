@@ -80,12 +80,8 @@ void RefineFound(AlgebraicNumber& x) {
   if (x.is_rational()) return;
   // Never finer than 2^-46 of the root itself (positive roots: |x| > lower): that is what the
   // double-precision bracket certifies in one step, and enough to tell roots apart.
-  Rational width = x.upper() - x.lower(), relative = abs(x.lower());
-  mpz_mul_2exp(width.get_den_mpz_t(), width.get_den_mpz_t(), kRefinedBits);
-  width.canonicalize();
-  mpz_mul_2exp(relative.get_den_mpz_t(), relative.get_den_mpz_t(), kRefinedBits - 2);
-  relative.canonicalize();
-  if (relative > width) width = std::move(relative);
+  Rational width = std::max(Rational(x.upper() - x.lower()), Rational(4 * abs(x.lower())));  // 2^-46·|lower| = 4·|lower|·2^-48
+  mpq_div_2exp(width.get_mpq_t(), width.get_mpq_t(), kRefinedBits);
   x.RefineToWidth(width);
   // A rational root p/q (lowest terms) of a primitive integer polynomial has q | a_n, so a_n·x
   // is an integer: once the interval is narrower than 1/(2·a_n), rounding a_n·x at its middle
@@ -189,8 +185,7 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<const Polynomia
     };
     std::vector<Solved> solved;
     struct Found {
-      const AlgebraicNumber* value;
-      std::size_t solved, root;  // the same (solved, root) is the same number
+      std::size_t solved, root;  // solved[solved].roots[root]; the same pair is the same number
       int index;
     };
     std::vector<Found> found;
@@ -205,9 +200,13 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<const Polynomia
       auto same = std::find_if(solved.begin(), solved.end(), [&](const Solved& s) { return s.key == key; });
       if (same == solved.end()) {
         std::vector<AlgebraicNumber> roots;
-        auto hit = cache != nullptr ? cache->impl().positive_roots.find(key) : decltype(cache->impl().positive_roots.end()){};
-        if (cache != nullptr && hit != cache->impl().positive_roots.end()) {
-          roots = hit->second;
+        const std::vector<AlgebraicNumber>* cached = nullptr;
+        if (cache != nullptr) {
+          auto hit = cache->impl().positive_roots.find(key);
+          if (hit != cache->impl().positive_roots.end()) cached = &hit->second;
+        }
+        if (cached != nullptr) {
+          roots = *cached;
         } else if (key.size() == 2) {
           // c1·g + c0: the root is the rational −c0/c1; no isolation needed.
           Rational root(-key[0], key[1]);
@@ -216,23 +215,23 @@ StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<const Polynomia
         } else {
           roots = PositiveRootsOf(key, variations);
         }
-        if (cache != nullptr && hit == cache->impl().positive_roots.end()) cache->impl().positive_roots.emplace(key, roots);
+        if (cache != nullptr && cached == nullptr) cache->impl().positive_roots.emplace(key, roots);
         solved.push_back({std::move(key), std::move(roots)});
         same = std::prev(solved.end());
       }
       // `solved` may grow below: address its entries by position.
       const std::size_t s = static_cast<std::size_t>(same - solved.begin());
-      for (std::size_t r = 0; r < solved[s].roots.size(); ++r) found.push_back({nullptr, s, r, static_cast<int>(i)});
+      for (std::size_t r = 0; r < solved[s].roots.size(); ++r) found.push_back({s, r, static_cast<int>(i)});
     }
-    for (auto& f : found) f.value = &solved[f.solved].roots[f.root];
-    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
-      return a.solved == b.solved ? a.root < b.root : CompareRefined(*a.value, *b.value) < 0;
+    const auto value = [&solved](const Found& f) -> const AlgebraicNumber& { return solved[f.solved].roots[f.root]; };
+    std::stable_sort(found.begin(), found.end(), [&](const Found& a, const Found& b) {
+      return a.solved == b.solved ? a.root < b.root : CompareRefined(value(a), value(b)) < 0;
     });
     PositiveRootSet out;
     const Found* last = nullptr;  // the entry the last distinct root came from (moved from there)
     for (const auto& f : found) {
       const bool same = last != nullptr && (last->solved == f.solved ? last->root == f.root
-                                                                      : CompareRefined(out.roots.back(), *f.value) == 0);
+                                                                      : CompareRefined(out.roots.back(), value(f)) == 0);
       if (same) {
         auto& v = out.vanishing.back();
         if (std::find(v.begin(), v.end(), f.index) == v.end()) v.push_back(f.index);
