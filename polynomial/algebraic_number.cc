@@ -47,21 +47,6 @@ AlgebraicNumber AlgebraicNumber::FromIntegerPolynomial(std::vector<Integer> a, R
   return x;
 }
 
-namespace {
-
-// Σ a_i·p^i·q^(n−i) for x = p/q: the value at x times q^n (q > 0), by homogeneous Horner.
-Integer HomogeneousValue(const std::vector<Integer>& a, const Integer& p, const Integer& q) {
-  Integer value = a.back(), q_power = 1;
-  for (std::size_t i = a.size() - 1; i-- > 0;) {  // in place: no gmpxx temporaries
-    mpz_mul(q_power.get_mpz_t(), q_power.get_mpz_t(), q.get_mpz_t());
-    mpz_mul(value.get_mpz_t(), value.get_mpz_t(), p.get_mpz_t());
-    mpz_addmul(value.get_mpz_t(), a[i].get_mpz_t(), q_power.get_mpz_t());
-  }
-  return value;
-}
-
-}  // namespace
-
 int AlgebraicNumber::SignAt(const Rational& x) const {
   return sgn(HomogeneousValue(integer_coefficients_, x.get_num(), x.get_den()));
 }
@@ -194,8 +179,7 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
     std::frexp(mpq_get_d(start->get_mpq_t()), &exponent);  // |start| < 2^exponent (about)
     if (BitsFor(target) <= 50 - exponent && certify(*start)) return true;
   }
-  std::vector<Integer> derivative;
-  for (std::size_t i = 1; i < integer_coefficients_.size(); ++i) derivative.push_back(integer_coefficients_[i] * static_cast<long>(i));
+  const std::vector<Integer> derivative = IntegerDerivative(integer_coefficients_);
   Rational x = start.value_or((lower_ + upper_) / 2);
   if (x < lower_ || x > upper_) x = (lower_ + upper_) / 2;
   for (int iteration = 0; iteration < 10; ++iteration) {

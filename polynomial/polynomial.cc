@@ -1,5 +1,6 @@
 #include "polynomial/polynomial.h"
 
+#include <algorithm>
 #include <cassert>
 #include <ostream>
 #include <utility>
@@ -289,6 +290,36 @@ bool CertainlyCoprime(const Polynomial& a, const Polynomial& b) {
   }
   if (x.back() == 0 || y.back() == 0) return false;
   return CoprimeModP(std::move(x), std::move(y));
+}
+
+std::vector<Integer> IntegerDerivative(const std::vector<Integer>& a) {
+  std::vector<Integer> out;
+  if (a.size() < 2) return out;
+  out.reserve(a.size() - 1);
+  for (std::size_t i = 1; i < a.size(); ++i) out.push_back(a[i] * static_cast<unsigned long>(i));
+  return out;
+}
+
+Integer HomogeneousValue(const std::vector<Integer>& a, const Integer& p, const Integer& q) {
+  assert(!a.empty());
+  const std::size_t n = a.size() - 1;
+  // Each step multiplies by p and adds a coefficient times a power of q: the result has at most
+  // n·max(bits p, bits q) + max bits a_i + n + 1 bits. Allocating that once saves a reallocation
+  // (and copy) per step, which is most of the cost for the small inputs of the sweep.
+  std::size_t coefficient_bits = 0;
+  for (const auto& c : a) coefficient_bits = std::max(coefficient_bits, mpz_sizeinbase(c.get_mpz_t(), 2));
+  const std::size_t step_bits = std::max(mpz_sizeinbase(p.get_mpz_t(), 2), mpz_sizeinbase(q.get_mpz_t(), 2));
+  Integer value, q_power;
+  mpz_realloc2(value.get_mpz_t(), static_cast<mp_bitcnt_t>(n * step_bits + coefficient_bits + n + 2));
+  mpz_realloc2(q_power.get_mpz_t(), static_cast<mp_bitcnt_t>(n * step_bits + 1));
+  value = a.back();
+  q_power = 1;
+  for (std::size_t i = n; i-- > 0;) {  // in place: no gmpxx temporaries
+    mpz_mul(q_power.get_mpz_t(), q_power.get_mpz_t(), q.get_mpz_t());
+    mpz_mul(value.get_mpz_t(), value.get_mpz_t(), p.get_mpz_t());
+    mpz_addmul(value.get_mpz_t(), a[i].get_mpz_t(), q_power.get_mpz_t());
+  }
+  return value;
 }
 
 Polynomial PrimitivePart(const Polynomial& p) { return FromIntegerCoefficients(PrimitiveIntegerCoefficients(p)); }

@@ -94,6 +94,14 @@ bool CertainlyCoprime(const std::vector<Integer>& a, const std::vector<Integer>&
 // polynomials formed); also "not shown" when p divides a denominator.
 bool CertainlyCoprime(const Polynomial& a, const Polynomial& b);
 
+// The derivative of the integer polynomial a (ascending), ascending; empty for a constant.
+std::vector<Integer> IntegerDerivative(const std::vector<Integer>& a);
+
+// q^n·a(p/q) for a of degree n (ascending integer coefficients, non-empty): a's value at p/q
+// times a power of q, an integer, with a(p/q)'s sign when q > 0. Horner in place, the
+// accumulators sized once (no regrowth). Cost O(n) multiplications.
+Integer HomogeneousValue(const std::vector<Integer>& a, const Integer& p, const Integer& q);
+
 // Same as a Polynomial with those integer coefficients.
 Polynomial PrimitivePart(const Polynomial& p);
 

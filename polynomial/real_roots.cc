@@ -9,6 +9,7 @@
 #include <map>
 #include <exception>
 #include <numeric>
+#include <optional>
 
 namespace dob {
 namespace {
@@ -110,21 +111,135 @@ Integer RootBound(const std::vector<Integer>& a) {
   return bound + 1;
 }
 
-// The positive roots of one primitive integer polynomial of degree ≥ 2 without a root at 0,
-// ascending, refined. One sign variation with p square-free (a modular certificate that p and
-// p' are coprime) means exactly one positive root, and (0, Cauchy bound) isolates it: no
-// kernel call. A quadratic with two sign variations is settled by its discriminant. Otherwise
-// CGAL's kernel isolates all real roots (told when p is known to be square-free, which skips
-// its own square-free factorisation) and the positive ones are kept.
-std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, int sign_variations) {
-  std::vector<Integer> derivative;
-  derivative.reserve(key.size() - 1);
-  for (std::size_t i = 1; i < key.size(); ++i) derivative.push_back(key[i] * static_cast<unsigned long>(i));
-  const bool square_free = CertainlyCoprime(key, derivative);
+// A Sturm sequence of a square-free integer polynomial p (ascending, degree ≥ 1), in integers:
+// S_0 = p, S_1 = p', then S_{k+1} = −rem(S_{k−1}, S_k) times a positive number — the
+// pseudo-remainder with its sign corrected, made primitive — down to a non-zero constant. Sturm's
+// theorem only reads signs, which positive multiples keep. Empty when p is not square-free
+// (a remainder vanished before a constant).
+std::vector<std::vector<Integer>> SturmSequence(const std::vector<Integer>& p) {
+  std::vector<std::vector<Integer>> s;
+  s.reserve(p.size());
+  s.push_back(p);
+  s.push_back(IntegerDerivative(p));
+  Integer content;
+  while (s.back().size() > 1) {
+    std::vector<Integer> r = s[s.size() - 2];
+    const std::vector<Integer>& b = s.back();
+    const Integer lead = b.back();
+    // lead^m·A = Q·B + R: each step cancels r's top term against lead·x^shift·b.
+    int m = 0;
+    while (r.size() >= b.size()) {
+      const Integer top = r.back();
+      const std::size_t shift = r.size() - b.size();
+      for (auto& c : r) mpz_mul(c.get_mpz_t(), c.get_mpz_t(), lead.get_mpz_t());
+      for (std::size_t i = 0; i + 1 < b.size(); ++i) mpz_submul(r[shift + i].get_mpz_t(), top.get_mpz_t(), b[i].get_mpz_t());
+      r.pop_back();  // lead·top − top·lead
+      ++m;
+      while (!r.empty() && r.back() == 0) r.pop_back();
+    }
+    if (r.empty()) return {};  // B divides A: p and p' share a factor
+    // −rem(A, B) = −R / lead^m: negate R unless lead^m < 0.
+    const bool negate = m % 2 == 0 || sgn(lead) > 0;
+    content = 0;
+    for (const auto& c : r) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), c.get_mpz_t());
+    for (auto& c : r) {
+      mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), content.get_mpz_t());
+      if (negate) mpz_neg(c.get_mpz_t(), c.get_mpz_t());
+    }
+    s.push_back(std::move(r));
+  }
+  return s;
+}
+
+// Sign changes in a sequence of signs, zeros skipped.
+template <typename SignOf>
+int SturmVariations(const std::vector<std::vector<Integer>>& s, SignOf sign_of) {
+  int changes = 0, last = 0;
+  for (const auto& q : s) {
+    const int sign = sign_of(q);
+    if (sign == 0) continue;
+    if (last != 0 && sign != last) ++changes;
+    last = sign;
+  }
+  return changes;
+}
+
+// 2^e, exactly: bisection points that stay short.
+Rational PowerOfTwo(long e) {
+  Rational r(1);
+  if (e >= 0) {
+    mpz_mul_2exp(r.get_num_mpz_t(), r.get_num_mpz_t(), static_cast<mp_bitcnt_t>(e));
+  } else {
+    mpz_mul_2exp(r.get_den_mpz_t(), r.get_den_mpz_t(), static_cast<mp_bitcnt_t>(-e));
+  }
+  return r;
+}
+
+// log2 x roughly (x > 0 rational): within one of it.
+long RoughLog2(const Rational& x) {
+  return static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 2));
+}
+
+// The positive roots of a square-free primitive integer polynomial p without a root at 0,
+// ascending, by Sturm's theorem: the sequence's sign variations at 0 and at +∞ count them, and
+// bisection of (2^-a, 2^b) — dyadic bounds outside which p has no root, from Cauchy's bound of
+// p and of its reverse — until each piece holds one. Bisection is geometric while a piece spans
+// more than a factor 8 (roots differ in scale more than in value), else at the midpoint.
+// nullopt when a bisection point is itself a root or after 64 bisections (roots too close):
+// the caller asks CGAL then. For the small degrees of Kharitonov conditions this is a few
+// dozen integer operations per point, where CGAL's Descartes spends ~10× more.
+std::optional<std::vector<AlgebraicNumber>> SturmPositiveRoots(const std::vector<Integer>& p) {
+  const std::vector<std::vector<Integer>> s = SturmSequence(p);
+  if (s.empty()) return std::nullopt;
+  const int at_zero = SturmVariations(s, [](const std::vector<Integer>& q) { return sgn(q.front()); });
+  const int at_infinity = SturmVariations(s, [](const std::vector<Integer>& q) { return sgn(q.back()); });
   std::vector<AlgebraicNumber> out;
-  if (sign_variations == 1 && square_free) {
-    out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, Rational(0), Rational(RootBound(key))));
-  } else if (key.size() == 3 && sign_variations == 2) {
+  if (at_zero == at_infinity) return out;
+  const std::vector<Integer> reversed(p.rbegin(), p.rend());
+  struct Piece {
+    Rational a, b;
+    int at_a, at_b;  // sign variations at the ends
+  };
+  // Positive roots lie in (1/B(reverse), B(p)), and these powers of two are outside it.
+  std::vector<Piece> pieces = {{PowerOfTwo(-static_cast<long>(mpz_sizeinbase(RootBound(reversed).get_mpz_t(), 2))),
+                                PowerOfTwo(static_cast<long>(mpz_sizeinbase(RootBound(p).get_mpz_t(), 2))), at_zero,
+                                at_infinity}};
+  for (int bisections = 0; !pieces.empty();) {
+    Piece piece = std::move(pieces.back());
+    pieces.pop_back();
+    if (piece.at_a - piece.at_b == 1) {
+      out.push_back(AlgebraicNumber::FromIntegerPolynomial(p, std::move(piece.a), std::move(piece.b)));
+      continue;
+    }
+    if (++bisections > 64) return std::nullopt;
+    Rational m;
+    const long la = RoughLog2(piece.a), lb = RoughLog2(piece.b);
+    if (lb - la > 3) m = PowerOfTwo((la + lb) / 2);
+    if (!(m > piece.a && m < piece.b)) m = (piece.a + piece.b) / 2;
+    if (sgn(HomogeneousValue(p, m.get_num(), m.get_den())) == 0) return std::nullopt;
+    const int at_m = SturmVariations(s, [&m](const std::vector<Integer>& q) { return sgn(HomogeneousValue(q, m.get_num(), m.get_den())); });
+    // The right piece first: the left one is taken next, so the roots come out ascending.
+    if (at_m > piece.at_b) pieces.push_back({m, std::move(piece.b), at_m, piece.at_b});
+    if (piece.at_a > at_m) pieces.push_back({std::move(piece.a), m, piece.at_a, at_m});
+  }
+  return out;
+}
+
+// Up to this degree a square-free polynomial's positive roots are isolated by its Sturm
+// sequence (SturmPositiveRoots) before CGAL is asked: the integer remainders stay short there.
+constexpr std::size_t kSturmMaxDegree = 6;
+
+// The positive roots of one primitive integer polynomial of degree ≥ 2 without a root at 0,
+// ascending, refined. A quadratic with two sign variations is settled by its discriminant.
+// Otherwise, with p square-free (a modular certificate that p and p' are coprime): one sign
+// variation means exactly one positive root, isolated by (0, Cauchy bound); up to degree
+// kSturmMaxDegree the Sturm sequence counts and isolates them. Only what is left (p not shown
+// square-free, higher degrees, roots the bisection could not part) goes to CGAL's kernel,
+// which isolates all real roots (told when p is known to be square-free, which skips its own
+// square-free factorisation); the positive ones are kept.
+std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, int sign_variations) {
+  std::vector<AlgebraicNumber> out;
+  if (key.size() == 3 && sign_variations == 2) {
     // c + b·x + a·x² with signs +, −, +: both roots positive or none. The discriminant decides;
     // when positive, the vertex −b/(2a) (where p = −D/(4a) < 0) separates the two roots.
     const Integer discriminant = key[1] * key[1] - 4 * key[0] * key[2];
@@ -135,6 +250,15 @@ std::vector<AlgebraicNumber> PositiveRootsOf(const std::vector<Integer>& key, in
     } else if (sgn(discriminant) == 0) {
       out.emplace_back(MakeRational(-key[1], 2 * key[2]));  // the double root
     }
+    for (auto& x : out) RefineFound(x);
+    return out;
+  }
+  const bool square_free = CertainlyCoprime(key, IntegerDerivative(key));
+  std::optional<std::vector<AlgebraicNumber>> sturm;
+  if (sign_variations == 1 && square_free) {
+    out.push_back(AlgebraicNumber::FromIntegerPolynomial(key, Rational(0), Rational(RootBound(key))));
+  } else if (square_free && key.size() <= kSturmMaxDegree + 1 && (sturm = SturmPositiveRoots(key))) {
+    out = std::move(*sturm);
   } else {
     Kernel& kernel = ThreadKernel();
     std::vector<CGAL::Gmpz> c;

@@ -143,6 +143,62 @@ TEST(RealRootsTest, PositiveRootSetAgreesWithSeparateIsolation) {
   EXPECT_GT(rational_roots, 100);
 }
 
+// Square-free polynomials of degree 3–6 with several sign variations, whose positive roots are
+// counted and parted by the Sturm sequence (or handed to CGAL when bisection cannot part them):
+// against every root isolated by CGAL on the whole line. The families are the hard ones for a
+// bisection: two positive roots 2^-k apart (k up to 80: the 64-bisection cap is hit and CGAL
+// takes over), a root exactly at a power of two (a bisection point), a positive pair of
+// complex roots close to the axis (no positive root; the count must say 0), and random
+// integer coefficients.
+TEST(RealRootsTest, SeveralSignVariationsAgreeWithWholeLineIsolation) {
+  std::mt19937 rng(1212);
+  std::uniform_int_distribution<int> coefficient(-30, 30);
+  std::vector<Polynomial> cases;
+  for (int k : {2, 10, 30, 50, 63, 70, 80}) {
+    const Rational close = 1 + Rational(1) / Rational(Integer(1) << k);
+    // (x − 3)(x − 3·close)(x + 2): signs + − + − … two positive roots 3·2^-k apart.
+    cases.push_back(Polynomial({-3, 1}) * Polynomial({-3 * close, 1}) * Polynomial({2, 1}));
+    // The same pair with a complex pair beside it (degree 5).
+    cases.push_back(Polynomial({-3, 1}) * Polynomial({-3 * close, 1}) * Polynomial({5, -2, 1}) * Polynomial({1, 1}));
+    // x² − 2x + 1 + 2^-k has roots 1 ± i·2^(-k/2): no real root, however close to the axis.
+    cases.push_back(Polynomial({1 + Rational(1) / Rational(Integer(1) << k), -2, 1}) * Polynomial({7, 1}));
+    cases.push_back(Polynomial({1 + Rational(1) / Rational(Integer(1) << k), -2, 1}) * Polynomial({-1, 0, 1}) * Polynomial({4, 1}));
+  }
+  cases.push_back(Polynomial({-1, 1}) * Polynomial({-4, 1}) * Polynomial({1, 1}));               // roots at 1 and 4
+  cases.push_back(Polynomial({-8, 1}) * Polynomial({-1, 4}) * Polynomial({-5, 1}) * Polynomial({3, 1}));  // 1/4, 5, 8
+  cases.push_back(Polynomial({-2, 0, 1}) * Polynomial({-3, 0, 1}) * Polynomial({1, 1}));         // √2, √3
+  cases.push_back(Polynomial({-1, 0, 0, 0, 0, 1000000}) * Polynomial({-1000, 1}));                 // 10^-1.2 and 1000
+  for (int trial = 0; trial < 400; ++trial) {
+    const int degree = std::uniform_int_distribution<int>(3, 6)(rng);
+    std::vector<Rational> c;
+    for (int i = 0; i <= degree; ++i) c.emplace_back(coefficient(rng));
+    if (c.front() == 0) c.front() = 1;
+    if (c.back() == 0) c.back() = 1;
+    cases.emplace_back(std::move(c));
+  }
+  int with_roots = 0, several = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Polynomial& p = cases[i];
+    StatusOr<PositiveRootSet> set = IsolatePositiveRoots({p});
+    ASSERT_TRUE(set.ok()) << i;
+    StatusOr<std::vector<AlgebraicNumber>> all = IsolateRealRoots(p);
+    ASSERT_TRUE(all.ok()) << i;
+    std::vector<AlgebraicNumber> expected;
+    for (const auto& r : *all) {
+      if (Compare(r, AlgebraicNumber(Rational(0))) > 0) expected.push_back(r);
+    }
+    ASSERT_EQ(set->roots.size(), expected.size()) << "case " << i << ": " << p.ToString();
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ(Compare(set->roots[k], expected[k]), 0) << "case " << i << " root " << k;
+      EXPECT_EQ(SignAt(p, set->roots[k]), 0) << "case " << i << " root " << k;
+    }
+    with_roots += expected.empty() ? 0 : 1;
+    several += expected.size() >= 2 ? 1 : 0;
+  }
+  EXPECT_GT(with_roots, 200);
+  EXPECT_GT(several, 60);
+}
+
 // Roots with small denominators come back rational (exact forms), whichever path found them:
 // 3x − 1 inside a cubic with one positive root, and 2/5 as a double root with x² + 1.
 TEST(RealRootsTest, RationalRootsAreRecognised) {
