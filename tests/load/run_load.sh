@@ -5,12 +5,19 @@
 #   taskset -c $SERVER_CPU dob-server --host 127.0.0.1 --port 0 --threads $SERVER_THREADS --quiet
 # (port 0: the kernel picks a free port, read back from the server's banner), then runs
 #   taskset -c $CLIENT_CPU wrk -t$WRK_THREADS -c$CONNECTIONS -d${DURATION}s --latency -s corpus.lua
-# cycling through the corpus as POST /v1/g-lower bodies. With SLOW_CONNECTIONS > 0 a second wrk
+# cycling through the corpus as POST /v1/g-lower bodies (one wrk thread per connection by
+# default, so that corpus.lua can time each response itself: see "latency" below). With SLOW_CONNECTIONS > 0 a second wrk
 # (same client CPU) keeps that many connections busy with the slow affine example
 # (examples/paper-affine.json, tens of ms each) for the same time: the figures of the first wrk are
 # then those of fast requests sharing the server with slow ones (not starved?), and the slow
 # ones are reported on their own line. Reports:
-#   - throughput (requests/s) and latency p50/p90/p99/max (wrk's own histogram);
+#   - throughput (requests/s);
+#   - latency p50/p90/p99/max twice: "latency (measured)", the times of the responses themselves
+#     (request written → response read, per connection, corpus.lua), and "latency (wrk)", wrk's
+#     histogram after its coordinated-omission correction (for every response slower than the
+#     mean interval e between a connection's requests it adds samples at L − e, L − 2e, ...: what
+#     an open-loop client at the same rate would see; a few CPU stalls of the machine fill its top
+#     percent). The measured line needs WRK_THREADS = CONNECTIONS (else it says "not measured");
 #   - errors: non-200 responses (counted by corpus.lua) and socket errors;
 #   - server CPU time per request: utime+stime from /proc/PID/stat before and after the run,
 #     divided by the requests completed;
@@ -22,7 +29,7 @@
 # the end (trap). Nothing here asserts on the figures.
 #
 # Environment (defaults):
-#   BUILD_DIR (<repo>/build)  DURATION (20 seconds)  CONNECTIONS (4)  WRK_THREADS (1)
+#   BUILD_DIR (<repo>/build)  DURATION (20 seconds)  CONNECTIONS (4)  WRK_THREADS (CONNECTIONS)
 #   CORPUS_SIZE (1000)  SERVER_CPU (1)  CLIENT_CPU (0)  SLOW_CONNECTIONS (0)
 #   SERVER_THREADS (the larger of 8 and CONNECTIONS + SLOW_CONNECTIONS: cpp-httplib holds a
 #   worker per keep-alive connection, so fewer threads than connections queue whole connections)
@@ -39,7 +46,7 @@ root=$(cd "$here/../.." && pwd)
 BUILD_DIR=${BUILD_DIR:-$root/build}
 DURATION=${DURATION:-20}
 CONNECTIONS=${CONNECTIONS:-4}
-WRK_THREADS=${WRK_THREADS:-1}
+WRK_THREADS=${WRK_THREADS:-$CONNECTIONS}
 CORPUS_SIZE=${CORPUS_SIZE:-1000}
 SERVER_CPU=${SERVER_CPU:-1}
 SLOW_CONNECTIONS=${SLOW_CONNECTIONS:-0}
@@ -164,6 +171,8 @@ wait_before=$(runqueue_wait_ns)
 cpu_before=$(cpu_ticks)
 
 # --- load ----------------------------------------------------------------------------------
+raw_mode=""  # corpus.lua times each response when every wrk thread has one connection
+(( WRK_THREADS == CONNECTIONS )) && raw_mode=raw
 wrk_out=$OUT_DIR/wrk.txt
 slow_out=$OUT_DIR/wrk-slow.txt
 slow_pid=""
@@ -171,14 +180,14 @@ if (( SLOW_CONNECTIONS > 0 )); then
   slow_corpus=$OUT_DIR/slow.ndjson
   tr -d '\n' < "$root/examples/paper-affine.json" > "$slow_corpus" && echo >> "$slow_corpus"
   timeout --kill-after=5 $(( DURATION + 30 )) \
-    taskset -c "$CLIENT_CPU" wrk -t1 -c"$SLOW_CONNECTIONS" -d"${DURATION}s" --timeout 10s --latency \
-    -s "$here/corpus.lua" "$base/v1/g-lower" -- "$slow_corpus" > "$slow_out" 2>&1 &
+    taskset -c "$CLIENT_CPU" wrk -t"$SLOW_CONNECTIONS" -c"$SLOW_CONNECTIONS" -d"${DURATION}s" --timeout 10s --latency \
+    -s "$here/corpus.lua" "$base/v1/g-lower" -- "$slow_corpus" raw > "$slow_out" 2>&1 &
   slow_pid=$!
 fi
 set +e
 timeout --kill-after=5 $(( DURATION + 30 )) \
   taskset -c "$CLIENT_CPU" wrk -t"$WRK_THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --timeout 10s --latency \
-  -s "$here/corpus.lua" "$base/v1/g-lower" -- "$corpus" > "$wrk_out" 2>&1
+  -s "$here/corpus.lua" "$base/v1/g-lower" -- "$corpus" "$raw_mode" > "$wrk_out" 2>&1
 wrk_status=$?
 slow_status=0
 if [[ -n $slow_pid ]]; then wait "$slow_pid"; slow_status=$?; fi
@@ -210,6 +219,8 @@ rps=$(awk '/^Requests\/sec:/ {print $2}' "$wrk_out")
 
 awk -v req="$requests" -v dur="$(field duration_us)" -v rps="$rps" \
     -v p50="$(field p50_us)" -v p90="$(field p90_us)" -v p99="$(field p99_us)" -v max="$(field max_us)" \
+    -v rp50="$(field raw_p50_us)" -v rp90="$(field raw_p90_us)" -v rp99="$(field raw_p99_us)" -v rmax="$(field raw_max_us)" \
+    -v rn="$(field raw_n)" \
     -v non200="$non200" -v sock="$socket_errors" \
     -v ticks="$(( cpu_after - cpu_before ))" -v hz="$ticks_per_second" \
     -v rss0="$rss_before" -v rss1="$rss_after" -v rssc="$rss_cold" -v warm="$WARMUP" -v load="$load_before" \
@@ -219,11 +230,13 @@ awk -v req="$requests" -v dur="$(field duration_us)" -v rps="$rps" \
   printf "\n=== dob-server load test: %d connections, %d server thread(s), %.1f s, corpus of %d requests ===\n", conns, sthreads, dur / 1e6, corpus_size
   if (slowc > 0) {
     n = split(slow, kv, " "); for (i = 1; i <= n; i++) { split(kv[i], p, "="); sv[p[1]] = p[2] }
-    printf "slow requests  %d connections of paper-affine.json alongside: %d answered (%.1f/s), p50 %.1f ms, p99 %.1f ms, %d non-200\n", slowc, sv["requests"], sv["requests"] / (sv["duration_us"] / 1e6), sv["p50_us"] / 1e3, sv["p99_us"] / 1e3, sv["non200"]
+    printf "slow requests  %d connections of paper-affine.json alongside: %d answered (%.1f/s), p50 %.1f ms, p99 %.1f ms (measured), %d non-200\n", slowc, sv["requests"], sv["requests"] / (sv["duration_us"] / 1e6), sv["raw_p50_us"] / 1e3, sv["raw_p99_us"] / 1e3, sv["non200"]
     print  "               (the lines below are the fast interval requests only, except server CPU and RSS)"
   }
   printf "requests       %d (%.1f req/s by wrk; %.1f by count/duration)\n", req, rps, req / (dur / 1e6)
-  printf "latency        p50 %.3f ms   p90 %.3f ms   p99 %.3f ms   max %.3f ms\n", p50 / 1e3, p90 / 1e3, p99 / 1e3, max / 1e3
+  if (rn > 0) printf "latency        p50 %.3f ms   p90 %.3f ms   p99 %.3f ms   max %.3f ms   (measured: %d responses, 10 us buckets)\n", rp50 / 1e3, rp90 / 1e3, rp99 / 1e3, rmax / 1e3, rn
+  else print "latency        not measured per response (WRK_THREADS differs from CONNECTIONS)"
+  printf "latency (wrk)  p50 %.3f ms   p90 %.3f ms   p99 %.3f ms   max %.3f ms   (coordinated-omission corrected)\n", p50 / 1e3, p90 / 1e3, p99 / 1e3, max / 1e3
   printf "errors         %d non-200, %d socket errors\n", non200, sock
   printf "server CPU     %.2f s user+system = %.1f us per request (clock tick %.0f ms)\n", ticks / hz, ticks / hz / req * 1e6, 1000 / hz
   printf "server RSS     %.1f MiB at start, %.1f MiB after %d s of warm-up (before), %.1f MiB after: %+.1f%% during the run\n", rssc / 1024, rss0 / 1024, warm, rss1 / 1024, (rss1 - rss0) * 100 / rss0
