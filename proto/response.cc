@@ -21,18 +21,27 @@ using json = nlohmann::ordered_json;
 using detail::IntegerJson;
 using Forms = detail::ExactForms;
 
+// An object with room for `keys` members: ordered_json keeps them in a vector, which would
+// otherwise grow (and move every member) several times per object.
+json ObjectFor(std::size_t keys) {
+  json out = json::object();
+  out.get_ref<json::object_t&>().reserve(keys);
+  return out;
+}
+
 json ConditionJson(const BoundaryCondition& c) {
   using Source = BoundaryCondition::Source;
   const char* kind = c.kind == BoundaryCondition::Kind::kConstantTerm         ? "constant_coefficient"
                      : c.kind == BoundaryCondition::Kind::kLeadingCoefficient ? "leading_coefficient"
                                                                               : "hurwitz_determinant";
-  json out{{"loop", LoopName(c.loop)},
-           {"source", c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge"}};
+  json out = ObjectFor(11);
+  out["loop"] = LoopName(c.loop);
+  out["source"] = c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge";
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
   if (c.source != Source::kKharitonov) {
     json fixed = json::object();
     for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);
-    out["parameters"] = fixed;  // the parameters held at a bound (exact)
+    out["parameters"] = std::move(fixed);  // the parameters held at a bound (exact)
   }
   if (c.source == Source::kEdge) {
     out["varying"] = c.varying;
@@ -49,14 +58,6 @@ json ConditionJson(const BoundaryCondition& c) {
 json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
   json out = json::array();
   for (const auto& c : conditions) out.push_back(ConditionJson(c));
-  return out;
-}
-
-// An object with room for `keys` members: ordered_json keeps them in a vector, which would
-// otherwise grow (and move every member) several times per object.
-json ObjectFor(std::size_t keys) {
-  json out = json::object();
-  out.get_ref<json::object_t&>().reserve(keys);
   return out;
 }
 
@@ -159,15 +160,25 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
   for (int k = l.family.degree(); k >= 0; --k) {
     coefficients.push_back(l.family.coefficients[static_cast<std::size_t>(k)].ToString(names));
   }
-  out["characteristic_polynomial"] = coefficients;  // descending powers of s
+  out["characteristic_polynomial"] = std::move(coefficients);  // descending powers of s
   json parameters = json::array();
   for (const auto& p : l.family.parameters) {
-    parameters.push_back(json{{"name", p.name}, {"origin", p.origin}, {"interval", {ToString(p.lo), ToString(p.hi)}}});
+    json parameter = ObjectFor(3);
+    parameter["name"] = p.name;
+    parameter["origin"] = p.origin;
+    json interval = json::array();
+    interval.push_back(ToString(p.lo));
+    interval.push_back(ToString(p.hi));
+    parameter["interval"] = std::move(interval);
+    parameters.push_back(std::move(parameter));
   }
-  out["parameters"] = parameters;
+  out["parameters"] = std::move(parameters);
   json factor = json::array();
   for (int k = l.common_factor.degree(); k >= 0; --k) factor.push_back(ToString(l.common_factor.coefficient(k)));
-  out["common_factor"] = json{{"polynomial", factor}, {"hurwitz", l.common_factor_hurwitz}};
+  json common_factor = ObjectFor(2);
+  common_factor["polynomial"] = std::move(factor);
+  common_factor["hurwitz"] = l.common_factor_hurwitz;
+  out["common_factor"] = std::move(common_factor);
   out["critical_points"] = l.critical_points;
   if (l.method == Method::kEdge) {
     out["vertices"] = l.vertices;
@@ -183,7 +194,7 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
                             {"converged", c.converged},
                             {"message", c.message}});
     }
-    out["cross_check"] = json{{"numeric", true}, {"results", checks}, {"note", l.cross_check_note.empty() ? json(nullptr) : json(l.cross_check_note)}};
+    out["cross_check"] = json{{"numeric", true}, {"results", std::move(checks)}, {"note", l.cross_check_note.empty() ? json(nullptr) : json(l.cross_check_note)}};
   }
   return out;
 }
@@ -278,10 +289,13 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
     exact = exact && r.loop(l).exact;
     conservative = conservative || r.loop(l).conservative;
   }
-  out["require"] = require;
+  out["require"] = std::move(require);
   out["exact"] = exact;
   out["conservative"] = conservative;
-  out["loops"] = json{{"inner", writer.LoopJson(r.inner)}, {"outer", writer.LoopJson(r.outer)}};
+  json loops = ObjectFor(2);
+  loops["inner"] = writer.LoopJson(r.inner);
+  loops["outer"] = writer.LoopJson(r.outer);
+  out["loops"] = std::move(loops);
   if (!r.at_g0.empty()) {
     json at = json::array();
     for (const auto& a : r.at_g0) {
@@ -290,7 +304,7 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
                         {"robustly_stable", a.robustly_stable},
                         {"loops", json{{"inner", LoopAtJson(a.inner)}, {"outer", LoopAtJson(a.outer)}}}});
     }
-    out["at_g0"] = at;
+    out["at_g0"] = std::move(at);
   }
   if (!r.margins.empty()) {
     json margins = json::array();
@@ -302,7 +316,7 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
                              {"causes", json{{"inner", MarginCauseName(m.inner.cause)}, {"outer", MarginCauseName(m.outer.cause)}}},
                              {"frequencies", json{{"inner", FrequencyJson(m.inner)}, {"outer", FrequencyJson(m.outer)}}}});
     }
-    out["margins"] = margins;
+    out["margins"] = std::move(margins);
     out["margins_numeric"] = true;
   }
   if (plots) out["plots"] = PlotsJson(r, *plots);
