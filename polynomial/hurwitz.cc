@@ -226,6 +226,26 @@ bool IsHurwitz(const std::vector<Rational>& a) {
   return IsHurwitz(b);
 }
 
+bool IsHurwitz(const mpz_srcptr* a, int n) {
+  if (n < 0 || mpz_sgn(a[n]) == 0) return false;
+  if (n > 5) {
+    std::vector<Integer> b(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) mpz_set(b[static_cast<std::size_t>(i)].get_mpz_t(), a[i]);
+    return IsHurwitz(std::move(b));
+  }
+  // Necessary condition first: every coefficient non-zero with the leading one's sign.
+  const int sign = mpz_sgn(a[n]);
+  for (int i = 0; i <= n; ++i) {
+    if (mpz_sgn(a[i]) != sign) return false;
+  }
+  if (n <= 2) return true;  // positive coefficients suffice up to degree 2
+  // Liénard–Chipart, as below, on a itself: for −a the minors are Δ_k(−a) = (−1)^k·Δ_k(a).
+  Integer delta, delta2;
+  LastHurwitzMinor(a, n, delta.get_mpz_t(), delta2.get_mpz_t());
+  const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
+  return flip * sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);
+}
+
 bool IsHurwitz(std::vector<Integer> b) {
   if (b.empty() || b.back() == 0) return false;
   const std::size_t n = b.size() - 1;

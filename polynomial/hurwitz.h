@@ -53,6 +53,9 @@ bool IsHurwitz(const std::vector<Rational>& ascending);
 // The same test for integer coefficients (no scaling needed), e.g. a family member evaluated
 // homogeneously at a rational point. Cost O(n^2) integer operations of growing size.
 bool IsHurwitz(std::vector<Integer> ascending);
+// The same test on coefficients held elsewhere: ascending[0..n] point at a_0..a_n (nothing is
+// copied up to degree 5; the Kharitonov gap tests run four of these per point).
+bool IsHurwitz(const mpz_srcptr* ascending, int n);
 inline bool IsHurwitz(const Polynomial& p) { return !p.is_zero() && IsHurwitz(p.coefficients()); }
 
 }  // namespace dob

@@ -69,35 +69,44 @@ class IntegerHull {
   }
 
   bool AllKharitonovHurwitz(const Rational& g0) const {
-    const std::vector<Integer> lo = At(lo_, g0), hi = At(hi_, g0);
+    const std::vector<Integer> powers = PowerProducts(g0);
+    const std::vector<Integer> lo = At(lo_, powers), hi = At(hi_, powers);
     if (sgn(lo.back()) * sgn(hi.back()) <= 0) return false;  // see the rational version below
+    std::vector<mpz_srcptr> coefficients(lo.size());  // the Kharitonov polynomial, by pointer
     for (KharitonovLabel label : kKharitonovLabels) {
-      if (!IsHurwitz(KharitonovPolynomial(lo, hi, label))) return false;
+      for (std::size_t j = 0; j < lo.size(); ++j) {
+        coefficients[j] = (TakesUpperBound(label, static_cast<int>(j)) ? hi[j] : lo[j]).get_mpz_t();
+      }
+      if (!IsHurwitz(coefficients.data(), static_cast<int>(lo.size()) - 1)) return false;
     }
     return true;
   }
 
  private:
-  // Σ c_i·p^i·q^(D−i) for each coefficient: its value at p/q times q^D.
-  std::vector<Integer> At(const std::vector<std::vector<Integer>>& side, const Rational& g0) const {
+  // p^i·q^(D−i) for g0 = p/q, i = 0..D: shared by every coefficient of both sides.
+  std::vector<Integer> PowerProducts(const Rational& g0) const {
     const Integer& p = g0.get_num();
     const Integer& q = g0.get_den();
-    std::vector<Integer> q_power(static_cast<std::size_t>(degree_) + 1);
-    q_power[0] = 1;
-    for (int i = 1; i <= degree_; ++i) q_power[static_cast<std::size_t>(i)] = q_power[static_cast<std::size_t>(i - 1)] * q;
-    std::vector<Integer> out;
-    out.reserve(side.size());
-    Integer term;
-    for (const auto& c : side) {
-      Integer v = 0, p_power = 1;
+    const auto d = static_cast<std::size_t>(degree_);
+    std::vector<Integer> out(d + 1);
+    out[d] = 1;
+    for (std::size_t i = d; i-- > 0;) mpz_mul(out[i].get_mpz_t(), out[i + 1].get_mpz_t(), q.get_mpz_t());  // q^(D−i)
+    Integer p_power = 1;
+    for (std::size_t i = 1; i <= d; ++i) {
+      mpz_mul(p_power.get_mpz_t(), p_power.get_mpz_t(), p.get_mpz_t());
+      mpz_mul(out[i].get_mpz_t(), out[i].get_mpz_t(), p_power.get_mpz_t());
+    }
+    return out;
+  }
+
+  // Σ c_i·p^i·q^(D−i) for each coefficient: its value at p/q times q^D.
+  std::vector<Integer> At(const std::vector<std::vector<Integer>>& side, const std::vector<Integer>& powers) const {
+    std::vector<Integer> out(side.size());
+    for (std::size_t j = 0; j < side.size(); ++j) {
+      const std::vector<Integer>& c = side[j];
       for (std::size_t i = 0; i < c.size(); ++i) {
-        if (c[i] != 0) {  // in place: no gmpxx temporaries
-          mpz_mul(term.get_mpz_t(), p_power.get_mpz_t(), q_power[static_cast<std::size_t>(degree_) - i].get_mpz_t());
-          mpz_addmul(v.get_mpz_t(), c[i].get_mpz_t(), term.get_mpz_t());
-        }
-        if (i + 1 < c.size()) mpz_mul(p_power.get_mpz_t(), p_power.get_mpz_t(), p.get_mpz_t());
+        if (c[i] != 0) mpz_addmul(out[j].get_mpz_t(), c[i].get_mpz_t(), powers[i].get_mpz_t());  // in place
       }
-      out.push_back(std::move(v));
     }
     return out;
   }

@@ -164,6 +164,14 @@ TEST(IsHurwitzTest, AgreesWithTheHurwitzDeterminants) {
     std::vector<Rational> negated;
     for (const auto& c : a) negated.push_back(-c);
     EXPECT_EQ(IsHurwitz(negated), criterion) << "trial " << trial;
+    // The by-pointer form on the same polynomial in integers, both signs.
+    std::vector<Integer> ints = PrimitiveIntegerCoefficients(Polynomial(a));
+    for (int flip = 0; flip < 2; ++flip) {
+      std::vector<mpz_srcptr> pointers;
+      for (auto& c : ints) pointers.push_back(c.get_mpz_t());
+      EXPECT_EQ(IsHurwitz(pointers.data(), n), criterion) << "trial " << trial << " flip " << flip;
+      for (auto& c : ints) c = -c;
+    }
     (criterion ? stable : unstable) += 1;
   }
   EXPECT_GT(stable, 300);
