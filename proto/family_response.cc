@@ -50,10 +50,10 @@ json WitnessJson(const Witness& w, const std::optional<Rational>& free_value, bo
   if (has_free) out["free_value"] = Optional(free_value);
   json parameters = json::object();
   for (const auto& [name, value] : w.parameters) parameters[name] = ToString(value);
-  out["parameters"] = parameters;
+  out["parameters"] = std::move(parameters);
   json polynomial = json::array();
   for (auto it = w.polynomial.rbegin(); it != w.polynomial.rend(); ++it) polynomial.push_back(ToString(*it));
-  out["polynomial"] = polynomial;  // descending powers of s
+  out["polynomial"] = std::move(polynomial);  // descending powers of s
   out["violates"] = w.violates;
   out["marginal"] = w.marginal;
   json roots = json::array();
@@ -61,7 +61,7 @@ json WitnessJson(const Witness& w, const std::optional<Rational>& free_value, bo
     const auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
     roots.push_back(json::array({number(r.real()), number(r.imag())}));
   }
-  out["roots"] = roots;
+  out["roots"] = std::move(roots);
   return out;
 }
 
@@ -98,11 +98,11 @@ json SearchJson(const FamilySearch& s, const FamilyResult& r) {
   for (std::size_t j = 0; j < s.best_point.size() && j < r.family.parameters.size(); ++j) {
     point[r.family.parameters[j].name] = Finite(s.best_point[j]);
   }
-  out["best_point"] = point;
+  out["best_point"] = std::move(point);
   if (r.has_free) {
     json values = json::array();
     for (const auto& g : s.free_values) values.push_back(ToString(g));
-    out["free_values"] = values;
+    out["free_values"] = std::move(values);
     out["best_free_value"] = Optional(s.best_free_value);
     out["found_at"] = Optional(s.found_at);
   }
@@ -144,12 +144,12 @@ std::string EncodeFamilyResult(const FamilyResult& r, int indent) {
     const MultiPolynomial& c = r.family.coefficients[static_cast<std::size_t>(k)];
     coefficients.push_back(c.is_zero() ? std::string("0") : c.ToString(names));
   }
-  out["characteristic_polynomial"] = coefficients;
+  out["characteristic_polynomial"] = std::move(coefficients);
   json parameters = json::array();
   for (const auto& p : r.family.parameters) {
     parameters.push_back(json{{"name", p.name}, {"origin", p.origin}, {"interval", {ToString(p.lo), ToString(p.hi)}}});
   }
-  out["parameters"] = parameters;
+  out["parameters"] = std::move(parameters);
   out["notes"] = r.notes;
   out["critical_points"] = r.critical_points;
   out["elapsed_ms"] = r.elapsed_ms;

@@ -267,7 +267,7 @@ std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
     out["g_lower_exact"] = nullptr;
     json set = json::array();
     for (const auto& iv : r.numeric_set) set.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
-    out["stable_set"] = set;
+    out["stable_set"] = std::move(set);
   } else {
     PointWriter writer;
     std::optional<detail::ExactForms> g;
@@ -284,7 +284,7 @@ std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
                          {"from_exact", from.exact},
                          {"to_exact", to ? to->exact : json(nullptr)}});
     }
-    out["stable_set"] = set;
+    out["stable_set"] = std::move(set);
   }
   bool exact = true;
   for (Loop l : r.require) exact = exact && r.loop(l).exact;

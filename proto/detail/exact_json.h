@@ -38,9 +38,12 @@ inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumb
   Json coefficients = Json::array();
   std::vector<Integer> c = PrimitiveIntegerCoefficients(x.defining_polynomial());
   for (auto it = c.rbegin(); it != c.rend(); ++it) coefficients.push_back(IntegerJson(*it));
-  out["polynomial"] = coefficients;
+  out["polynomial"] = std::move(coefficients);
   auto [lo, hi] = x.DecimalInterval(10);
-  out["interval"] = Json::array({lo, hi});
+  Json interval = Json::array();
+  interval.push_back(std::move(lo));
+  interval.push_back(std::move(hi));
+  out["interval"] = std::move(interval);
   out["decimal"] = x.ToDecimal(30);
   if (x.is_rational()) out["rational"] = ToString(x.lower());
   const double value = x.ToDouble();
