@@ -239,7 +239,9 @@ bool IsHurwitz(const mpz_srcptr* a, int n) {
     if (mpz_sgn(a[i]) != sign) return false;
   }
   if (n <= 2) return true;  // positive coefficients suffice up to degree 2
-  // Liénard–Chipart, as below, on a itself: for −a the minors are Δ_k(−a) = (−1)^k·Δ_k(a).
+  // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
+  // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2. With every
+  // coefficient negative the test is on −a, whose minors are Δ_k(−a) = (−1)^k·Δ_k(a).
   Integer delta, delta2;
   LastHurwitzMinor(a, n, delta.get_mpz_t(), delta2.get_mpz_t());
   const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
@@ -249,22 +251,16 @@ bool IsHurwitz(const mpz_srcptr* a, int n) {
 bool IsHurwitz(std::vector<Integer> b) {
   if (b.empty() || b.back() == 0) return false;
   const std::size_t n = b.size() - 1;
-  if (n == 0) return true;
+  if (n <= 5) {  // Liénard–Chipart (the pointer form)
+    mpz_srcptr a[6];
+    for (std::size_t j = 0; j <= n; ++j) a[j] = b[j].get_mpz_t();
+    return IsHurwitz(a, static_cast<int>(n));
+  }
   // Necessary condition first: every coefficient non-zero with the leading one's sign.
   const int sign = sgn(b.back());
   for (auto& c : b) {
     if (sgn(c) != sign) return false;
     if (sign < 0) c = -c;
-  }
-  if (n <= 2) return true;  // positive coefficients suffice up to degree 2
-  if (n <= 5) {
-    // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
-    // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2.
-    mpz_srcptr a[6];
-    for (std::size_t j = 0; j <= n; ++j) a[j] = b[j].get_mpz_t();
-    Integer delta, delta2;
-    LastHurwitzMinor(a, static_cast<int>(n), delta.get_mpz_t(), delta2.get_mpz_t());
-    return sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);
   }
   // The Routh array in integers, fraction-free: row F_k = Δ_{k−1}·R_k of the rational array R
   // (Δ_0 = Δ_{−1} = 1), so that F_k[0] = Δ_k and
