@@ -5,6 +5,7 @@
 #include <mpfr.h>
 
 #include <cctype>
+#include <charconv>
 #include <cstdlib>
 
 namespace dob {
@@ -129,7 +130,21 @@ double ToDouble(const Integer& n) {
   return NearestDouble([&](mpfr_t x) { mpfr_set_z(x, n.get_mpz_t(), MPFR_RNDN); });
 }
 
-std::string ToString(const Rational& q) { return q.get_str(10); }
+std::string ToString(const Rational& q) {
+  // Most coefficients are machine-word fractions: printed with to_chars, without GMP's size
+  // estimate, allocation and base conversion per part (a sixtieth of a request's time, before).
+  if (mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_slong_p(q.get_den_mpz_t())) {
+    char buffer[48];  // "-9223372036854775808/9223372036854775807"
+    char* end = std::to_chars(buffer, buffer + sizeof buffer, mpz_get_si(q.get_num_mpz_t())).ptr;
+    const long den = mpz_get_si(q.get_den_mpz_t());
+    if (den != 1) {
+      *end++ = '/';
+      end = std::to_chars(end, buffer + sizeof buffer, den).ptr;
+    }
+    return std::string(buffer, end);
+  }
+  return q.get_str(10);
+}
 
 std::string ToDecimal(const Rational& q, int digits, DecimalRounding rounding) {
   // q·10^digits = num·10^digits / den, rounded in integers (no gcd: q is in lowest terms, den > 0).

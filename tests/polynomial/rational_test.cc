@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
+#include <random>
+#include <vector>
+
 namespace dob {
 namespace {
 
@@ -117,6 +121,27 @@ TEST(ToDecimalTest, Rounding) {
   EXPECT_EQ(ToDecimal(Rational(-7, 2), 0), "-4");
   EXPECT_EQ(ToDecimal(MakeRational(1234567, 1000), 2), "1234.57");
   EXPECT_EQ(ToString(Rational(-6) / 4), "-3/2");
+}
+
+// ToString prints machine-word fractions itself and the rest through GMP: the two agree with
+// GMP's own text everywhere, at the edges of a long too.
+TEST(RationalTest, ToStringMatchesGmp) {
+  const Integer big("9223372036854775808");  // 2^63: just beyond a long
+  std::vector<Rational> cases = {Rational(0), Rational(1), Rational(-1), Rational(7, 3), Rational(-7, 3),
+                                 Rational(Integer(LONG_MIN)), Rational(Integer(LONG_MAX)), MakeRational(Integer(LONG_MIN), 3),
+                                 MakeRational(1, Integer(LONG_MAX)), MakeRational(-1, Integer(LONG_MAX)),
+                                 Rational(big), Rational(-big), MakeRational(1, big), MakeRational(Integer(LONG_MIN), big),
+                                 MakeRational(big * big + 1, 7)};
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 500; ++i) {
+    const auto bits = static_cast<int>(rng() % 70);
+    Integer n = static_cast<long>(rng() >> 1), d = static_cast<long>((rng() >> 1) | 1);
+    mpz_fdiv_q_2exp(n.get_mpz_t(), n.get_mpz_t(), static_cast<mp_bitcnt_t>(bits % 63));
+    if (rng() % 2) n = -n * (bits > 60 ? big : Integer(1));
+    cases.push_back(MakeRational(n, d));
+  }
+  for (const auto& q : cases) EXPECT_EQ(ToString(q), q.get_str(10)) << q.get_str(10);
+  EXPECT_EQ(ToString(MakeRational(Integer(LONG_MIN), 1)), "-9223372036854775808");
 }
 
 // Simplest rationals by hand (continued fractions): the smallest denominator in the open
