@@ -86,7 +86,7 @@ class ResponseWriter {
     return out;
   }
 
-  void PutLowerBound(json& out, const std::optional<Boundary>& g_lower) {
+  void PutLowerBound(json& out, const Boundary* g_lower) {  // nullptr: no finite bound
     std::optional<Forms> forms;
     if (g_lower) forms = ExactForms(g_lower->value);
     out["g_lower"] = forms ? json(forms->value) : json(nullptr);
@@ -108,7 +108,7 @@ class ResponseWriter {
         return k;
       }
     }
-    AlgebraicNumber refined = x;
+    AlgebraicNumber refined;  // filled by ComputeExactForms
     Forms forms = detail::ComputeExactForms(x, &refined);
     memo_.push_back({x, std::move(refined), std::move(forms)});
     return memo_.back();
@@ -279,7 +279,7 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
     out["g_lower_exact"] = nullptr;
     out["stable_set"] = NumericSetJson(r.numeric_set);
   } else {
-    writer.PutLowerBound(out, r.g_lower);
+    writer.PutLowerBound(out, r.g_lower ? &*r.g_lower : nullptr);
     out["stable_set"] = writer.StableSetJson(r.set);
   }
   json require = json::array();

@@ -147,7 +147,7 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
   if (!a.set.empty() && !a.set.intervals.back().to) {
     AttachCrossingFrequencies(a.family, a.set.intervals.back().from);
   }
-  a.g_lower = a.set.LowerBound();
+  if (const Boundary* bound = a.set.LowerBound()) a.g_lower = *bound;
   const std::optional<std::pair<Rational, Rational>> lead = FixedLeadingRange(a.family);
   if (lead && lead->first <= 0 && lead->second >= 0) {
     a.notes.push_back("degree drop: the leading coefficient (of s^" + std::to_string(a.family.degree()) +
@@ -326,7 +326,7 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
     r.set = first ? r.loop(l).set : Intersect(r.set, r.loop(l).set);
     first = false;
   }
-  r.g_lower = r.set.LowerBound();
+  if (const Boundary* bound = r.set.LowerBound()) r.g_lower = *bound;
   if (options.method == Method::kNumeric) {
     first = true;
     for (Loop l : problem.require) {

@@ -48,9 +48,9 @@ std::string BoundaryCondition::Describe() const {
   return where;
 }
 
-std::optional<Boundary> StableSetInG0::LowerBound() const {
-  if (intervals.empty() || intervals.back().to.has_value()) return std::nullopt;
-  return intervals.back().from;
+const Boundary* StableSetInG0::LowerBound() const {
+  if (intervals.empty() || intervals.back().to.has_value()) return nullptr;
+  return &intervals.back().from;
 }
 
 bool StableSetInG0::Contains(const Rational& g0) const {

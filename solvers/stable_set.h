@@ -60,8 +60,9 @@ struct StableSetInG0 {
 
   bool empty() const { return intervals.empty(); }
   // g_lower: the left end of the unbounded interval — 0 when the set is all of (0, ∞),
-  // nullopt when the set is bounded or empty.
-  std::optional<Boundary> LowerBound() const;
+  // nullptr when the set is bounded or empty. Points into `intervals` (valid until they change):
+  // no copy of the number and its conditions.
+  const Boundary* LowerBound() const;
   // Exact membership test for a rational g0 > 0.
   bool Contains(const Rational& g0) const;
 };

@@ -19,8 +19,8 @@ StableSetInG0 Set(std::vector<std::pair<Rational, std::optional<Rational>>> inte
 TEST(StableSetTest, LowerBoundSemantics) {
   EXPECT_EQ(Set({{0, std::nullopt}}).LowerBound()->value.lower(), 0);     // all of (0, ∞): g_lower = 0
   EXPECT_EQ(Set({{0, 1}, {5, std::nullopt}}).LowerBound()->value.lower(), 5);
-  EXPECT_FALSE(Set({{0, 1}}).LowerBound().has_value());                   // bounded: no finite bound
-  EXPECT_FALSE(StableSetInG0{}.LowerBound().has_value());                 // empty
+  EXPECT_EQ(Set({{0, 1}}).LowerBound(), nullptr);                         // bounded: no finite bound
+  EXPECT_EQ(StableSetInG0{}.LowerBound(), nullptr);                       // empty
 }
 
 TEST(StableSetTest, IntersectOverlapsAndTouches) {
