@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace dob {
 
@@ -116,7 +117,8 @@ std::vector<AffineCoefficient> AffineForm(const PolynomialFamily& family) {
   const int m = static_cast<int>(family.parameters.size());
   for (std::size_t k = 0; k < family.coefficients.size(); ++k) {
     // Group by parameter exponents; the g0 polynomial of each group is the multiplier.
-    for (const auto& [e, p] : family.coefficients[k].CollectIn(fv::kG0)) {
+    auto groups = family.coefficients[k].CollectIn(fv::kG0);
+    for (auto& [e, p] : groups) {
       int which = -1;
       for (int j = 0; j < m; ++j) {
         if (e[static_cast<std::size_t>(fv::kFirstParameter + j)] == 0) continue;
@@ -124,9 +126,9 @@ std::vector<AffineCoefficient> AffineForm(const PolynomialFamily& family) {
         which = j;
       }
       if (which == -1) {
-        out[k].constant = p;
+        out[k].constant = std::move(p);
       } else {
-        out[k].terms.push_back({which, p});
+        out[k].terms.push_back({which, std::move(p)});
       }
     }
     std::sort(out[k].terms.begin(), out[k].terms.end(),
