@@ -24,6 +24,13 @@ const char* KharitonovLabelName(KharitonovLabel label);  // "--", "-+", "+-", "+
 // Whether coefficient k (ascending) of the Kharitonov polynomial `label` takes the upper bound.
 bool TakesUpperBound(KharitonovLabel label, int k);
 
+// Coefficient k (ascending) of the Kharitonov polynomial `label` from bounds lo[k] <= a_k <= hi[k]:
+// one of the two, by reference (T: Rational, Integer, Polynomial, a vector of node values, ...).
+template <class T>
+const T& KharitonovCoefficient(const std::vector<T>& lo, const std::vector<T>& hi, KharitonovLabel label, std::size_t k) {
+  return TakesUpperBound(label, static_cast<int>(k)) ? hi[k] : lo[k];
+}
+
 // The Kharitonov polynomial `label` from coefficient bounds lo[k] <= a_k <= hi[k] (ascending).
 // T is Rational (a fixed g0) or Polynomial (bounds as polynomials in g0 on one piece).
 template <class T>
@@ -31,7 +38,7 @@ std::vector<T> KharitonovPolynomial(const std::vector<T>& lo, const std::vector<
   assert(lo.size() == hi.size());
   std::vector<T> out;
   out.reserve(lo.size());
-  for (std::size_t k = 0; k < lo.size(); ++k) out.push_back(TakesUpperBound(label, static_cast<int>(k)) ? hi[k] : lo[k]);
+  for (std::size_t k = 0; k < lo.size(); ++k) out.push_back(KharitonovCoefficient(lo, hi, label, k));
   return out;
 }
 

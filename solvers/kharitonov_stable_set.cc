@@ -63,7 +63,7 @@ class IntegerHull {
     std::vector<const std::vector<Integer>*> values;
     values.reserve(lo_.size());
     for (std::size_t j = 0; j < lo_.size(); ++j) {
-      values.push_back(TakesUpperBound(label, static_cast<int>(j)) ? &hi_values_[j] : &lo_values_[j]);
+      values.push_back(&KharitonovCoefficient(lo_values_, hi_values_, label, j));
     }
     return ScaledHurwitzDeterminantFromValues(values, k, degree_);
   }
@@ -75,7 +75,7 @@ class IntegerHull {
     std::vector<mpz_srcptr> coefficients(lo.size());  // the Kharitonov polynomial, by pointer
     for (KharitonovLabel label : kKharitonovLabels) {
       for (std::size_t j = 0; j < lo.size(); ++j) {
-        coefficients[j] = (TakesUpperBound(label, static_cast<int>(j)) ? hi[j] : lo[j]).get_mpz_t();
+        coefficients[j] = KharitonovCoefficient(lo, hi, label, j).get_mpz_t();
       }
       if (!IsHurwitz(coefficients.data(), static_cast<int>(lo.size()) - 1)) return false;
     }
@@ -148,7 +148,7 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
     for (KharitonovLabel label : kKharitonovLabels) {
       // Coefficient j of this Kharitonov polynomial (a bound, not a copy of all of them).
       const auto coefficient = [&](int j) -> const Polynomial& {
-        return TakesUpperBound(label, j) ? bounds.hi[static_cast<std::size_t>(j)] : bounds.lo[static_cast<std::size_t>(j)];
+        return KharitonovCoefficient(bounds.lo, bounds.hi, label, static_cast<std::size_t>(j));
       };
       const auto add = [&](BoundaryCondition::Kind kind, int order, Polynomial p) {
         // A condition that vanishes identically decides its whole piece; the samples see it.
