@@ -46,7 +46,10 @@ class RootIsolationCache {
 // coefficients never change sign (Descartes' rule of signs: no positive root); one certified
 // Newton bracket when they change sign once and it is square-free (exactly one positive root,
 // isolated by 0 and Cauchy's bound), or for a quadratic with two sign changes (its
-// discriminant decides); otherwise CGAL's Descartes isolation. Then O(r log r) comparisons for
+// discriminant decides); up to degree 6 and square-free, an integer Sturm sequence counts the
+// positive roots and bisection parts them (a few exact evaluations per point); otherwise —
+// not shown square-free, higher degree, or roots too close for 64 bisections — CGAL's
+// Descartes isolation. Then O(r log r) comparisons for
 // r roots, almost all decided by the refined intervals (relative width about 2^-46). Rational
 // roots with small denominators come back rational. Gap samples are the simplest rationals
 // between disjoint isolating intervals (short numbers make the callers' tests cheap). `cache`
