@@ -142,6 +142,34 @@ Rational DyadicFloor(Integer n, Integer d, long bits) {
   return r;
 }
 
+// x + direction·2^-j (direction ±1) for a dyadic x (its denominator a power of two), in lowest
+// terms by shifts and one integer addition — no gcd; other x by rational arithmetic.
+Rational DyadicOffset(const Rational& x, long j, int direction) {
+  const mpz_srcptr den = x.get_den_mpz_t();
+  const long e = static_cast<long>(mpz_sizeinbase(den, 2)) - 1;
+  if (static_cast<long>(mpz_scan1(den, 0)) != e) {  // not a power of two
+    Rational step(1);
+    mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(j));
+    return direction > 0 ? Rational(x + step) : Rational(x - step);
+  }
+  const long b = std::max(e, j);  // both over 2^b
+  Integer n, unit(1);
+  mpz_mul_2exp(n.get_mpz_t(), x.get_num_mpz_t(), static_cast<mp_bitcnt_t>(b - e));
+  mpz_mul_2exp(unit.get_mpz_t(), unit.get_mpz_t(), static_cast<mp_bitcnt_t>(b - j));
+  if (direction > 0) {
+    n += unit;
+  } else {
+    n -= unit;
+  }
+  Rational r;
+  if (n == 0) return r;
+  const long shift = std::min<long>(b, static_cast<long>(mpz_scan1(n.get_mpz_t(), 0)));
+  mpz_tdiv_q_2exp(mpq_numref(r.get_mpq_t()), n.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
+  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), mpq_denref(r.get_mpq_t()), static_cast<mp_bitcnt_t>(b - shift));
+  return r;
+}
+
 }  // namespace
 
 bool AlgebraicNumber::TryNewton(const Rational& width) {
@@ -154,10 +182,9 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   const long bits = BitsFor(target) + 8;
   // The certificate: x ± 2^-j (dyadic, 2^-j <= target, so the result is at most width/2 wide)
   // inside the isolating interval, with the sign change of the root there.
-  Rational step(1);
-  mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(BitsFor(target)));
+  const long step_bits = BitsFor(target);  // the step is 2^-step_bits
   const auto certify = [&](const Rational& centre) {
-    Rational a = centre - step, b = centre + step;
+    Rational a = DyadicOffset(centre, step_bits, -1), b = DyadicOffset(centre, step_bits, +1);
     if (a < lower_) a = lower_;
     if (b > upper_) b = upper_;
     const int sa = SignAt(a), sb = SignAt(b);
@@ -221,6 +248,17 @@ void AlgebraicNumber::RefineToWidth(const Rational& width) {
       }
     }
   }
+}
+
+void AlgebraicNumber::RecogniseRational() {
+  if (is_rational()) return;
+  const Integer& lead = integer_coefficients_.back();
+  Rational scaled = (lower_ + upper_) / 2 * lead;
+  Integer nearest;
+  mpz_fdiv_q(nearest.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  if (scaled - nearest >= Rational(1, 2)) nearest += 1;
+  const Rational candidate = MakeRational(nearest, lead);
+  if (candidate > lower_ && candidate < upper_ && SignAt(candidate) == 0) *this = AlgebraicNumber(candidate);
 }
 
 double AlgebraicNumber::ToDouble() const {

@@ -37,6 +37,13 @@ class AlgebraicNumber {
   // evaluations (quadratic convergence), one per halving in the fallback.
   void RefineToWidth(const Rational& width);
 
+  // A rational root p/q (lowest terms) of the primitive defining polynomial has q | a_n, so
+  // a_n·x is an integer: rounding a_n·x at the interval's middle gives the one candidate, which
+  // is tested exactly when it lies inside the interval; if it is the root, the number becomes
+  // that rational (exact forms follow). Decisive once the interval is narrower than 1/(2·a_n);
+  // otherwise a rational root may be missed (never invented). Cost: at most one evaluation.
+  void RecogniseRational();
+
   // Nearest double (within one unit in the last place): refines to a relative width of 2^-70
   // and rounds the midpoint through dob::ToDouble — the exactness boundary.
   double ToDouble() const;

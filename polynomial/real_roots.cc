@@ -84,20 +84,7 @@ void RefineFound(AlgebraicNumber& x) {
   Rational width = std::max(Rational(x.upper() - x.lower()), Rational(4 * abs(x.lower())));  // 2^-46·|lower| = 4·|lower|·2^-48
   mpq_div_2exp(width.get_mpq_t(), width.get_mpq_t(), kRefinedBits);
   x.RefineToWidth(width);
-  // A rational root p/q (lowest terms) of a primitive integer polynomial has q | a_n, so a_n·x
-  // is an integer: once the interval is narrower than 1/(2·a_n), rounding a_n·x at its middle
-  // gives the only candidate, and one exact evaluation settles it. So rational roots (the usual
-  // ones have small denominators) come back as rationals, with exact forms.
-  if (x.is_rational()) return;
-  const Integer lead = x.defining_polynomial().leading().get_num();
-  Rational scaled = (x.lower() + x.upper()) / 2 * lead;
-  Integer nearest;
-  mpz_fdiv_q(nearest.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
-  if (scaled - nearest >= Rational(1, 2)) nearest += 1;
-  const Rational candidate = MakeRational(nearest, lead);
-  if (candidate > x.lower() && candidate < x.upper() && x.defining_polynomial().Evaluate(candidate) == 0) {
-    x = AlgebraicNumber(candidate);
-  }
+  x.RecogniseRational();  // rational roots (the usual ones have small denominators) come back rational
 }
 
 // 1 + ⌈max |a_i| / |a_n|⌉: every root has |x| below it (Cauchy's bound, strict).

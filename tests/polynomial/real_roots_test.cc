@@ -228,6 +228,49 @@ TEST(AlgebraicNumberTest, FromIntegerPolynomial) {
   EXPECT_EQ(also_two.upper(), 2);
 }
 
+// RecogniseRational: −1/3 and 2/7 as roots of products with x² − 2 become rationals once the
+// interval is narrow; √2 stays irrational; a candidate outside a wide interval changes nothing.
+TEST(AlgebraicNumberTest, RecogniseRational) {
+  const Polynomial p = Polynomial({1, 3}) * Polynomial({-2, 7}) * Polynomial({-2, 0, 1});  // roots −1/3, 2/7, ±√2
+  const std::vector<Integer> a = PrimitiveIntegerCoefficients(p);
+  AlgebraicNumber third = AlgebraicNumber::FromIntegerPolynomial(a, MakeRational(-7, 20), MakeRational(-3, 10));
+  third.RecogniseRational();
+  ASSERT_TRUE(third.is_rational());
+  EXPECT_EQ(third.lower(), MakeRational(-1, 3));
+  AlgebraicNumber two_sevenths = AlgebraicNumber::FromIntegerPolynomial(a, MakeRational(1, 4), MakeRational(3, 10));
+  two_sevenths.RecogniseRational();
+  ASSERT_TRUE(two_sevenths.is_rational());
+  EXPECT_EQ(two_sevenths.lower(), MakeRational(2, 7));
+  AlgebraicNumber sqrt2 = AlgebraicNumber::FromIntegerPolynomial(a, MakeRational(141, 100), MakeRational(142, 100));
+  sqrt2.RecogniseRational();
+  EXPECT_FALSE(sqrt2.is_rational());
+  // (0, 1) holds only 2/7, but the rounded middle (a_n·1/2 over a_n) is 1/2, not a root: unchanged.
+  AlgebraicNumber wide = AlgebraicNumber::FromIntegerPolynomial(a, 0, 1);
+  wide.RecogniseRational();
+  EXPECT_FALSE(wide.is_rational());
+  wide.RefineToWidth(MakeRational(1, 1000));
+  wide.RecogniseRational();
+  ASSERT_TRUE(wide.is_rational());
+  EXPECT_EQ(wide.lower(), MakeRational(2, 7));
+}
+
+// Refinement of negative and positive irrational roots to 2^-120: the width is reached and the
+// interval still brackets the root (certified Newton on dyadic points either side of zero).
+TEST(AlgebraicNumberTest, RefinesBothSignsToNarrowWidths) {
+  const Rational width = MakeRational(1, Integer(1) << 120);
+  for (int sign : {-1, 1}) {
+    AlgebraicNumber r = sign < 0 ? AlgebraicNumber::FromIntegerPolynomial({-3, 0, 1}, -2, -1)
+                                 : AlgebraicNumber::FromIntegerPolynomial({-3, 0, 1}, 1, 2);
+    r.RefineToWidth(width);
+    ASSERT_FALSE(r.is_rational());
+    EXPECT_LE(r.upper() - r.lower(), width) << sign;
+    // x² − 3 changes sign across the interval: the lower end is below √3 in magnitude or above it.
+    const Rational lo2 = r.lower() * r.lower() - 3, hi2 = r.upper() * r.upper() - 3;
+    EXPECT_LT(sgn(lo2) * sgn(hi2), 0) << sign;
+    EXPECT_EQ(r.ToDecimal(20), sign < 0 ? "-1.73205080756887729353" : "1.73205080756887729353");
+  }
+}
+
 TEST(AlgebraicNumberTest, CompareSignAndDecimals) {
   StatusOr<std::vector<AlgebraicNumber>> r = IsolateRealRoots(Polynomial({-2, 0, 1}));
   ASSERT_TRUE(r.ok());
