@@ -151,24 +151,55 @@ int CountRealRootsIn(const Polynomial& p, const Rational& a, const Rational& b) 
   assert(!p.is_zero() && a <= b);
   Polynomial f = SquareFreePart(p);
   if (f.degree() < 1) return 0;
-  std::vector<Polynomial> sturm = {f, f.Derivative()};
-  while (sturm.back().degree() > 0) {
-    Polynomial r = DivideWithRemainder(sturm[sturm.size() - 2], sturm.back()).remainder;
-    if (r.is_zero()) break;
-    sturm.push_back(-r);
-  }
-  const auto changes = [&](const Rational& x) {
-    int count = 0, last = 0;
-    for (const auto& q : sturm) {
-      int s = sgn(q.Evaluate(x));
-      if (s == 0) continue;
-      if (last != 0 && s != last) ++count;
-      last = s;
-    }
-    return count;
-  };
+  const std::vector<Integer> c = PrimitiveIntegerCoefficients(f);
+  const std::vector<std::vector<Integer>> sturm = IntegerSturmSequence(c);
+  assert(!sturm.empty());  // f is square-free
   // V(a) − V(b) counts the roots in (a, b]; a root at a itself is added.
-  return changes(a) - changes(b) + (f.Evaluate(a) == 0 ? 1 : 0);
+  const bool root_at_a = sgn(HomogeneousValue(c, a.get_num(), a.get_den())) == 0;
+  return SturmVariationsAt(sturm, a) - SturmVariationsAt(sturm, b) + (root_at_a ? 1 : 0);
+}
+
+std::vector<std::vector<Integer>> IntegerSturmSequence(const std::vector<Integer>& p) {
+  std::vector<std::vector<Integer>> s;
+  s.reserve(p.size());
+  s.push_back(p);
+  s.push_back(IntegerDerivative(p));
+  Integer content;
+  while (s.back().size() > 1) {
+    std::vector<Integer> r = s[s.size() - 2];
+    const std::vector<Integer>& b = s.back();
+    const Integer lead = b.back();
+    // lead^m·A = Q·B + R: each step cancels r's top term against lead·x^shift·b.
+    int m = 0;
+    while (r.size() >= b.size()) {
+      const Integer top = r.back();
+      const std::size_t shift = r.size() - b.size();
+      for (auto& c : r) mpz_mul(c.get_mpz_t(), c.get_mpz_t(), lead.get_mpz_t());
+      for (std::size_t i = 0; i + 1 < b.size(); ++i) mpz_submul(r[shift + i].get_mpz_t(), top.get_mpz_t(), b[i].get_mpz_t());
+      r.pop_back();  // lead·top − top·lead
+      ++m;
+      while (!r.empty() && r.back() == 0) r.pop_back();
+    }
+    if (r.empty()) return {};  // B divides A: p and p' share a factor
+    // −rem(A, B) = −R / lead^m: negate R unless lead^m < 0.
+    const bool negate = m % 2 == 0 || sgn(lead) > 0;
+    content = 0;
+    for (const auto& c : r) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), c.get_mpz_t());
+    for (auto& c : r) {
+      mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), content.get_mpz_t());
+      if (negate) mpz_neg(c.get_mpz_t(), c.get_mpz_t());
+    }
+    s.push_back(std::move(r));
+  }
+  return s;
+}
+
+int SturmVariationsAt(const std::vector<std::vector<Integer>>& sequence, const Rational& x) {
+  return SignChanges(sequence, [&x](const std::vector<Integer>& q) { return sgn(HomogeneousValue(q, x.get_num(), x.get_den())); });
+}
+
+int SturmVariationsAtInfinity(const std::vector<std::vector<Integer>>& sequence) {
+  return SignChanges(sequence, [](const std::vector<Integer>& q) { return sgn(q.back()); });
 }
 
 Polynomial SquareFreePart(const Polynomial& p) {

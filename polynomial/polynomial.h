@@ -70,9 +70,34 @@ struct PolynomialDivision {
 };
 PolynomialDivision DivideWithRemainder(const Polynomial& a, const Polynomial& b);
 
-// Number of distinct real roots of p in the closed interval [a, b] (a <= b), by a Sturm sequence
-// of p's square-free part, exactly. p != 0. Cost O(deg²) rational operations.
+// Number of distinct real roots of p in the closed interval [a, b] (a <= b), by the Sturm
+// sequence (IntegerSturmSequence) of p's square-free part, exactly. p != 0. Cost O(deg²)
+// integer operations plus the square-free part's gcd.
 int CountRealRootsIn(const Polynomial& p, const Rational& a, const Rational& b);
+
+// Sign changes along `values`, zeros skipped; sign(v) is −1, 0 or +1 for each element.
+template <class Range, class Sign>
+int SignChanges(const Range& values, Sign sign) {
+  int changes = 0, last = 0;
+  for (const auto& v : values) {
+    const int s = sign(v);
+    if (s == 0) continue;
+    if (last != 0 && s != last) ++changes;
+    last = s;
+  }
+  return changes;
+}
+
+// A Sturm sequence of a square-free integer polynomial p (ascending, degree ≥ 1), in integers:
+// S_0 = p, S_1 = p', then S_{k+1} = −rem(S_{k−1}, S_k) times a positive number — the
+// pseudo-remainder with its sign corrected, made primitive — down to a non-zero constant.
+// Sturm's theorem only reads signs, which positive multiples keep: the number of distinct roots
+// in (a, b] is SturmVariationsAt(a) − SturmVariationsAt(b). Empty when p is not square-free (a
+// remainder vanished before a constant). Cost O(deg²) integer operations.
+std::vector<std::vector<Integer>> IntegerSturmSequence(const std::vector<Integer>& p);
+// Sign changes of the sequence's values at x (exact, in integers) and at +∞ (leading signs).
+int SturmVariationsAt(const std::vector<std::vector<Integer>>& sequence, const Rational& x);
+int SturmVariationsAtInfinity(const std::vector<std::vector<Integer>>& sequence);
 
 // Monic greatest common divisor (zero when both are zero). CGAL's modular gcd on the primitive
 // integer polynomials (elimination.cc): no coefficient explosion as in Euclid over Q.

@@ -52,14 +52,7 @@ KReal ToKernel(const AlgebraicNumber& x) {
 // Sign changes in the coefficient sequence (zeros skipped): an upper bound on the number of
 // positive roots, with the same parity.
 int SignVariations(const Polynomial& p) {
-  int changes = 0, last = 0;
-  for (const auto& c : p.coefficients()) {
-    const int s = sgn(c);
-    if (s == 0) continue;
-    if (last != 0 && s != last) ++changes;
-    last = s;
-  }
-  return changes;
+  return SignChanges(p.coefficients(), [](const Rational& c) { return sgn(c); });
 }
 
 // p / g0^j for the largest j: a root at 0 is not positive, and the rest isolates faster.
@@ -98,59 +91,6 @@ Integer RootBound(const std::vector<Integer>& a) {
   return bound + 1;
 }
 
-// A Sturm sequence of a square-free integer polynomial p (ascending, degree ≥ 1), in integers:
-// S_0 = p, S_1 = p', then S_{k+1} = −rem(S_{k−1}, S_k) times a positive number — the
-// pseudo-remainder with its sign corrected, made primitive — down to a non-zero constant. Sturm's
-// theorem only reads signs, which positive multiples keep. Empty when p is not square-free
-// (a remainder vanished before a constant).
-std::vector<std::vector<Integer>> SturmSequence(const std::vector<Integer>& p) {
-  std::vector<std::vector<Integer>> s;
-  s.reserve(p.size());
-  s.push_back(p);
-  s.push_back(IntegerDerivative(p));
-  Integer content;
-  while (s.back().size() > 1) {
-    std::vector<Integer> r = s[s.size() - 2];
-    const std::vector<Integer>& b = s.back();
-    const Integer lead = b.back();
-    // lead^m·A = Q·B + R: each step cancels r's top term against lead·x^shift·b.
-    int m = 0;
-    while (r.size() >= b.size()) {
-      const Integer top = r.back();
-      const std::size_t shift = r.size() - b.size();
-      for (auto& c : r) mpz_mul(c.get_mpz_t(), c.get_mpz_t(), lead.get_mpz_t());
-      for (std::size_t i = 0; i + 1 < b.size(); ++i) mpz_submul(r[shift + i].get_mpz_t(), top.get_mpz_t(), b[i].get_mpz_t());
-      r.pop_back();  // lead·top − top·lead
-      ++m;
-      while (!r.empty() && r.back() == 0) r.pop_back();
-    }
-    if (r.empty()) return {};  // B divides A: p and p' share a factor
-    // −rem(A, B) = −R / lead^m: negate R unless lead^m < 0.
-    const bool negate = m % 2 == 0 || sgn(lead) > 0;
-    content = 0;
-    for (const auto& c : r) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), c.get_mpz_t());
-    for (auto& c : r) {
-      mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), content.get_mpz_t());
-      if (negate) mpz_neg(c.get_mpz_t(), c.get_mpz_t());
-    }
-    s.push_back(std::move(r));
-  }
-  return s;
-}
-
-// Sign changes in a sequence of signs, zeros skipped.
-template <typename SignOf>
-int SturmVariations(const std::vector<std::vector<Integer>>& s, SignOf sign_of) {
-  int changes = 0, last = 0;
-  for (const auto& q : s) {
-    const int sign = sign_of(q);
-    if (sign == 0) continue;
-    if (last != 0 && sign != last) ++changes;
-    last = sign;
-  }
-  return changes;
-}
-
 // 2^e, exactly: bisection points that stay short.
 Rational PowerOfTwo(long e) {
   Rational r(1);
@@ -176,10 +116,10 @@ long RoughLog2(const Rational& x) {
 // the caller asks CGAL then. For the small degrees of Kharitonov conditions this is a few
 // dozen integer operations per point, where CGAL's Descartes spends ~10× more.
 std::optional<std::vector<AlgebraicNumber>> SturmPositiveRoots(const std::vector<Integer>& p) {
-  const std::vector<std::vector<Integer>> s = SturmSequence(p);
+  const std::vector<std::vector<Integer>> s = IntegerSturmSequence(p);
   if (s.empty()) return std::nullopt;
-  const int at_zero = SturmVariations(s, [](const std::vector<Integer>& q) { return sgn(q.front()); });
-  const int at_infinity = SturmVariations(s, [](const std::vector<Integer>& q) { return sgn(q.back()); });
+  const int at_zero = SturmVariationsAt(s, Rational(0));
+  const int at_infinity = SturmVariationsAtInfinity(s);
   std::vector<AlgebraicNumber> out;
   if (at_zero == at_infinity) return out;
   const std::vector<Integer> reversed(p.rbegin(), p.rend());
@@ -204,7 +144,7 @@ std::optional<std::vector<AlgebraicNumber>> SturmPositiveRoots(const std::vector
     if (lb - la > 3) m = PowerOfTwo((la + lb) / 2);
     if (!(m > piece.a && m < piece.b)) m = (piece.a + piece.b) / 2;
     if (sgn(HomogeneousValue(p, m.get_num(), m.get_den())) == 0) return std::nullopt;
-    const int at_m = SturmVariations(s, [&m](const std::vector<Integer>& q) { return sgn(HomogeneousValue(q, m.get_num(), m.get_den())); });
+    const int at_m = SturmVariationsAt(s, m);
     // The right piece first: the left one is taken next, so the roots come out ascending.
     if (at_m > piece.at_b) pieces.push_back({m, std::move(piece.b), at_m, piece.at_b});
     if (piece.at_a > at_m) pieces.push_back({std::move(piece.a), m, piece.at_a, at_m});

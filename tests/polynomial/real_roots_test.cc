@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace dob {
 namespace {
@@ -197,6 +198,39 @@ TEST(RealRootsTest, SeveralSignVariationsAgreeWithWholeLineIsolation) {
   }
   EXPECT_GT(with_roots, 200);
   EXPECT_GT(several, 60);
+}
+
+// CountRealRootsIn (distinct roots in a closed interval, by the integer Sturm sequence of the
+// square-free part): by hand — roots at both ends, a repeated root, a complex pair — and
+// against CGAL's whole-line isolation on random polynomials and intervals.
+TEST(RealRootsTest, CountRealRootsInAgreesWithIsolation) {
+  const Polynomial p = Polynomial({-1, 1}) * Polynomial({-1, 1}) * Polynomial({-2, 1}) * Polynomial({1, 0, 1});
+  EXPECT_EQ(CountRealRootsIn(p, 1, 2), 2);
+  EXPECT_EQ(CountRealRootsIn(p, 0, 1), 1);
+  EXPECT_EQ(CountRealRootsIn(p, MakeRational(3, 2), 3), 1);
+  EXPECT_EQ(CountRealRootsIn(p, 3, 4), 0);
+  EXPECT_EQ(CountRealRootsIn(p, 1, 1), 1);
+  EXPECT_EQ(CountRealRootsIn(Polynomial({5}), 0, 1), 0);
+  std::mt19937 rng(4242);
+  std::uniform_int_distribution<int> coefficient(-12, 12), end(-8, 8);
+  for (int trial = 0; trial < 300; ++trial) {
+    Polynomial q = Polynomial::Constant(1);
+    const int factors = 1 + trial % 4;
+    for (int k = 0; k < factors; ++k) {
+      q *= trial % 3 == 0 ? Polynomial({coefficient(rng), 1 + trial % 2})
+                          : Polynomial({coefficient(rng), coefficient(rng), 1 + trial % 3});
+    }
+    if (q.is_zero() || q.degree() < 1) continue;
+    Rational a = MakeRational(end(rng), 2), b = MakeRational(end(rng), 2);
+    if (b < a) std::swap(a, b);
+    StatusOr<std::vector<AlgebraicNumber>> roots = IsolateRealRoots(q);
+    ASSERT_TRUE(roots.ok());
+    int expected = 0;
+    for (const auto& r : *roots) {
+      if (Compare(r, AlgebraicNumber(a)) >= 0 && Compare(r, AlgebraicNumber(b)) <= 0) ++expected;
+    }
+    EXPECT_EQ(CountRealRootsIn(q, a, b), expected) << "trial " << trial << ": " << q.ToString() << " on [" << a << ", " << b << "]";
+  }
 }
 
 // Roots with small denominators come back rational (exact forms), whichever path found them:
