@@ -132,13 +132,9 @@ Rational DyadicFloor(Integer n, Integer d, long bits) {
     d = -d;
   }
   mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
-  Integer t;
-  mpz_fdiv_q(t.get_mpz_t(), n.get_mpz_t(), d.get_mpz_t());
-  const long shift = t == 0 ? bits : std::min<long>(bits, static_cast<long>(mpz_scan1(t.get_mpz_t(), 0)));
   Rational r;
-  mpz_tdiv_q_2exp(mpq_numref(r.get_mpq_t()), t.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
-  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
-  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), mpq_denref(r.get_mpq_t()), static_cast<mp_bitcnt_t>(bits - shift));
+  mpz_fdiv_q(mpq_numref(r.get_mpq_t()), n.get_mpz_t(), d.get_mpz_t());
+  mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(bits));  // strips common twos: no gcd
   return r;
 }
 
@@ -147,9 +143,9 @@ Rational DyadicFloor(Integer n, Integer d, long bits) {
 Rational DyadicOffset(const Rational& x, long j, int direction) {
   const mpz_srcptr den = x.get_den_mpz_t();
   const long e = static_cast<long>(mpz_sizeinbase(den, 2)) - 1;
-  if (static_cast<long>(mpz_scan1(den, 0)) != e) {  // not a power of two
+  if (static_cast<long>(mpz_scan1(den, 0)) != e) {  // not a power of two (Newton's iterates always are)
     Rational step(1);
-    mpz_mul_2exp(step.get_den_mpz_t(), step.get_den_mpz_t(), static_cast<mp_bitcnt_t>(j));
+    mpq_div_2exp(step.get_mpq_t(), step.get_mpq_t(), static_cast<mp_bitcnt_t>(j));
     return direction > 0 ? Rational(x + step) : Rational(x - step);
   }
   const long b = std::max(e, j);  // both over 2^b
@@ -162,11 +158,8 @@ Rational DyadicOffset(const Rational& x, long j, int direction) {
     n -= unit;
   }
   Rational r;
-  if (n == 0) return r;
-  const long shift = std::min<long>(b, static_cast<long>(mpz_scan1(n.get_mpz_t(), 0)));
-  mpz_tdiv_q_2exp(mpq_numref(r.get_mpq_t()), n.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
-  mpz_set_ui(mpq_denref(r.get_mpq_t()), 1);
-  mpz_mul_2exp(mpq_denref(r.get_mpq_t()), mpq_denref(r.get_mpq_t()), static_cast<mp_bitcnt_t>(b - shift));
+  mpq_set_z(r.get_mpq_t(), n.get_mpz_t());
+  mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(b));  // strips common twos: no gcd
   return r;
 }
 
