@@ -65,9 +65,10 @@ Polynomial WithoutRootAtZero(const Polynomial& p) {
 }
 
 // Roots are refined as soon as they are found, to 2^-48 of the width they were found with (but
-// not below 2^-46 of their size): one certified double-precision bracket (AlgebraicNumber::RefineToWidth), after which almost every
-// comparison and the gap samples are decided by the intervals alone, without the kernel's
-// refinement by bisection (the encoder refines the numbers it prints further, itself).
+// not below 2^-46 of their size): one certified double-precision bracket
+// (AlgebraicNumber::RefineToWidth), after which almost every comparison and the gap samples are
+// decided by the intervals alone, without the kernel's refinement by bisection (the encoder
+// refines the numbers it prints further, itself).
 constexpr unsigned long kRefinedBits = 48;
 
 void RefineFound(AlgebraicNumber& x) {

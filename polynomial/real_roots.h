@@ -49,11 +49,10 @@ class RootIsolationCache {
 // discriminant decides); up to degree 6 and square-free, an integer Sturm sequence counts the
 // positive roots and bisection parts them (a few exact evaluations per point); otherwise —
 // not shown square-free, higher degree, or roots too close for 64 bisections — CGAL's
-// Descartes isolation. Then O(r log r) comparisons for
-// r roots, almost all decided by the refined intervals (relative width about 2^-46). Rational
-// roots with small denominators come back rational. Gap samples are the simplest rationals
-// between disjoint isolating intervals (short numbers make the callers' tests cheap). `cache`
-// (optional) is consulted and filled.
+// Descartes isolation. Then O(r log r) comparisons for r roots, almost all decided by the
+// refined intervals (relative width about 2^-46). Rational roots with small denominators come
+// back rational. Gap samples are the simplest rationals between disjoint isolating intervals
+// (short numbers make the callers' tests cheap). `cache` (optional) is consulted and filled.
 StatusOr<PositiveRootSet> IsolatePositiveRoots(const std::vector<Polynomial>& polynomials,
                                                RootIsolationCache* cache = nullptr);
 // The same for polynomials held elsewhere (no copies; none may be null).

@@ -6,14 +6,14 @@
 # (port 0: the kernel picks a free port, read back from the server's banner), then runs
 #   taskset -c $CLIENT_CPU wrk -t$WRK_THREADS -c$CONNECTIONS -d${DURATION}s --latency -s corpus.lua
 # cycling through the corpus as POST /v1/g-lower bodies (one wrk thread per connection by
-# default, so that corpus.lua can time each response itself: see "latency" below). With SLOW_CONNECTIONS > 0 a second wrk
-# (same client CPU) keeps that many connections busy with the slow affine example
+# default, so that corpus.lua can time each response itself: see "latency" below). With
+# SLOW_CONNECTIONS > 0 a second wrk (same client CPU) keeps that many connections busy with the slow affine example
 # (examples/paper-affine.json, tens of ms each) for the same time: the figures of the first wrk are
 # then those of fast requests sharing the server with slow ones (not starved?), and the slow
 # ones are reported on their own line. Reports:
 #   - throughput (requests/s);
-#   - latency p50/p90/p99/max twice: "latency (measured)", the times of the responses themselves
-#     (request written → response read, per connection, corpus.lua), and "latency (wrk)", wrk's
+#   - latency p50/p90/p99/max twice: "latency" (marked "measured"), the times of the responses
+#     themselves (request written → response read, per connection, corpus.lua), and "latency (wrk)", wrk's
 #     histogram after its coordinated-omission correction (for every response slower than the
 #     mean interval e between a connection's requests it adds samples at L − e, L − 2e, ...: what
 #     an open-loop client at the same rate would see; a few CPU stalls of the machine fill its top
