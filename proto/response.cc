@@ -1,7 +1,6 @@
 #include "proto/response.h"
 
 #include <cmath>
-#include <deque>
 
 #include <nlohmann/json.hpp>
 
@@ -65,10 +64,10 @@ json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
 // stable sets), so each number's forms are computed once per response.
 class ResponseWriter {
  public:
-  const Forms& ExactForms(const AlgebraicNumber& x) { return Remember(x).forms; }
+  const Forms& ExactForms(const AlgebraicNumber& x) { return memo_.Of(x).forms; }
 
   // `x` refined to 1e-32 (its decimal forms are then cheap): the summary line's 13 digits.
-  const AlgebraicNumber& Refined(const AlgebraicNumber& x) { return Remember(x).refined; }
+  const AlgebraicNumber& Refined(const AlgebraicNumber& x) { return memo_.Of(x).refined; }
 
   json StableSetJson(const StableSetInG0& set) {
     json out = json::array();
@@ -97,23 +96,7 @@ class ResponseWriter {
   json LoopJson(const LoopAnalysis& l);
 
  private:
-  struct Known {
-    AlgebraicNumber number, refined;
-    Forms forms;
-  };
-  const Known& Remember(const AlgebraicNumber& x) {
-    for (const Known& k : memo_) {
-      if (k.number.lower() == x.lower() && k.number.upper() == x.upper() &&
-          k.number.defining_polynomial() == x.defining_polynomial()) {
-        return k;
-      }
-    }
-    AlgebraicNumber refined;  // filled by ComputeExactForms
-    Forms forms = detail::ComputeExactForms(x, &refined);
-    memo_.push_back({x, std::move(refined), std::move(forms)});
-    return memo_.back();
-  }
-  std::deque<Known> memo_;  // a deque: references to earlier entries stay valid
+  detail::ExactFormsMemo memo_;
 };
 
 std::vector<std::string> VariableNames(const PolynomialFamily& f) {

@@ -176,23 +176,6 @@ StatusOr<std::vector<SweepValue>> DecodeGrid(const JsonNode& vary, const Rationa
   return out;
 }
 
-// The top-level bound, stable set and exactness of a result, as in the g-lower response.
-class PointWriter {
- public:
-  detail::ExactForms Forms(const AlgebraicNumber& x) {
-    for (const auto& [known, forms] : memo_) {
-      if (known.lower() == x.lower() && known.upper() == x.upper() && known.defining_polynomial() == x.defining_polynomial()) {
-        return forms;
-      }
-    }
-    memo_.emplace_back(x, detail::ComputeExactForms(x));
-    return memo_.back().second;
-  }
-
- private:
-  std::vector<std::pair<AlgebraicNumber, detail::ExactForms>> memo_;
-};
-
 json ValueJson(const SweepValue& v) { return json{{"value", v.text}, {"value_number", ToDouble(v.value)}}; }
 
 }  // namespace
@@ -260,6 +243,7 @@ StatusOr<GLowerRequest> DecodeSweepPoint(const SweepRequest& sweep, const SweepV
   return request;
 }
 
+// The top-level bound, stable set and exactness of a result, as in the g-lower response.
 std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
   json out = ValueJson(value);
   if (r.inner.method == Method::kNumeric) {
@@ -269,16 +253,16 @@ std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
     for (const auto& iv : r.numeric_set) set.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
     out["stable_set"] = std::move(set);
   } else {
-    PointWriter writer;
+    detail::ExactFormsMemo memo;
     std::optional<detail::ExactForms> g;
-    if (r.g_lower) g = writer.Forms(r.g_lower->value);
+    if (r.g_lower) g = memo.Of(r.g_lower->value).forms;
     out["g_lower"] = g ? json(g->value) : json(nullptr);
     out["g_lower_exact"] = g ? g->exact : json(nullptr);
     json set = json::array();
     for (const auto& iv : r.set.intervals) {
-      detail::ExactForms from = writer.Forms(iv.from.value);
+      detail::ExactForms from = memo.Of(iv.from.value).forms;
       std::optional<detail::ExactForms> to;
-      if (iv.to) to = writer.Forms(iv.to->value);
+      if (iv.to) to = memo.Of(iv.to->value).forms;
       set.push_back(json{{"from", from.value},
                          {"to", to ? json(to->value) : json(nullptr)},
                          {"from_exact", from.exact},

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <deque>
 #include <utility>
 #include <vector>
 
@@ -50,5 +51,33 @@ inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumb
   if (refined != nullptr) *refined = std::move(x);
   return {value, std::move(out)};
 }
+
+// The exact forms of the numbers of one response, each computed once: the same endpoint appears
+// several times (g_lower, its loop, the stable sets). Entries stay where they are (a deque), so
+// references returned earlier remain valid. Lookup is linear: a response holds a handful.
+class ExactFormsMemo {
+ public:
+  struct Entry {
+    AlgebraicNumber number;   // as asked for (the key)
+    AlgebraicNumber refined;  // refined to 1e-32: its decimal forms are then cheap
+    ExactForms forms;
+  };
+
+  const Entry& Of(const AlgebraicNumber& x) {
+    for (const Entry& e : entries_) {
+      if (e.number.lower() == x.lower() && e.number.upper() == x.upper() &&
+          e.number.defining_polynomial() == x.defining_polynomial()) {
+        return e;
+      }
+    }
+    AlgebraicNumber refined;  // filled by ComputeExactForms
+    ExactForms forms = ComputeExactForms(x, &refined);
+    entries_.push_back({x, std::move(refined), std::move(forms)});
+    return entries_.back();
+  }
+
+ private:
+  std::deque<Entry> entries_;
+};
 
 }  // namespace dob::detail
