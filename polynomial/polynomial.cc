@@ -198,6 +198,10 @@ int SturmVariationsAt(const std::vector<std::vector<Integer>>& sequence, const R
   return SignChanges(sequence, [&x](const std::vector<Integer>& q) { return sgn(HomogeneousValue(q, x.get_num(), x.get_den())); });
 }
 
+int SturmVariationsAtZero(const std::vector<std::vector<Integer>>& sequence) {
+  return SignChanges(sequence, [](const std::vector<Integer>& q) { return sgn(q.front()); });
+}
+
 int SturmVariationsAtInfinity(const std::vector<std::vector<Integer>>& sequence) {
   return SignChanges(sequence, [](const std::vector<Integer>& q) { return sgn(q.back()); });
 }

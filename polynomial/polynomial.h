@@ -95,8 +95,10 @@ int SignChanges(const Range& values, Sign sign) {
 // in (a, b] is SturmVariationsAt(a) − SturmVariationsAt(b). Empty when p is not square-free (a
 // remainder vanished before a constant). Cost O(deg²) integer operations.
 std::vector<std::vector<Integer>> IntegerSturmSequence(const std::vector<Integer>& p);
-// Sign changes of the sequence's values at x (exact, in integers) and at +∞ (leading signs).
+// Sign changes of the sequence's values at x (exact, in integers), at 0 (constant terms: no
+// evaluation) and at +∞ (leading coefficients).
 int SturmVariationsAt(const std::vector<std::vector<Integer>>& sequence, const Rational& x);
+int SturmVariationsAtZero(const std::vector<std::vector<Integer>>& sequence);
 int SturmVariationsAtInfinity(const std::vector<std::vector<Integer>>& sequence);
 
 // Monic greatest common divisor (zero when both are zero). CGAL's modular gcd on the primitive

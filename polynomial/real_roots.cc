@@ -119,7 +119,7 @@ long RoughLog2(const Rational& x) {
 std::optional<std::vector<AlgebraicNumber>> SturmPositiveRoots(const std::vector<Integer>& p) {
   const std::vector<std::vector<Integer>> s = IntegerSturmSequence(p);
   if (s.empty()) return std::nullopt;
-  const int at_zero = SturmVariationsAt(s, Rational(0));
+  const int at_zero = SturmVariationsAtZero(s);
   const int at_infinity = SturmVariationsAtInfinity(s);
   std::vector<AlgebraicNumber> out;
   if (at_zero == at_infinity) return out;
