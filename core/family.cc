@@ -51,7 +51,30 @@ FamilyStructure ClassifyStructure(const PolynomialFamily& family) {
   return FamilyStructure::kInterval;
 }
 
+namespace {
+
+// True when the groups (the s-polynomials multiplying each monomial in (g0, q)) certainly have
+// no common factor, read off the family's shape without arithmetic: some group is a monomial
+// c·s^a (its key occurs in one coefficient only), so any common factor is a power of s, and
+// some group has a constant term (coefficient 0 is not empty), so s is not one. The usual
+// characteristic polynomials pass (the plant's exact leading term makes a monomial group).
+bool VisiblyCoprimeGroups(const PolynomialFamily& family) {
+  const std::vector<MultiPolynomial>& c = family.coefficients;
+  if (c.empty() || c.front().is_zero()) return false;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    for (const auto& [e, unused] : c[k].terms()) {
+      bool elsewhere = false;
+      for (std::size_t j = 0; j < c.size() && !elsewhere; ++j) elsewhere = j != k && c[j].terms().count(e) != 0;
+      if (!elsewhere) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 CommonFactorSplit SplitCommonFactor(PolynomialFamily family) {
+  if (VisiblyCoprimeGroups(family)) return {Polynomial::Constant(1), std::move(family)};
   // Group the terms by their (g0, q) exponents: each group is a polynomial in s.
   std::map<MultiPolynomial::Exponents, std::vector<Rational>> ascending;
   const std::size_t n = family.coefficients.size();

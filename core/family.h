@@ -51,8 +51,10 @@ FamilyStructure ClassifyStructure(const PolynomialFamily& family);
 
 // A factor F(s), free of g0 and the parameters, that divides every member: the monic gcd over
 // Q[s] of the s-polynomials multiplying each monomial in (g0, q). Returns the factor (1 when
-// none) and the family divided by it. Cost: one gcd (against a fixed combination of the
-// groups) and one division per monomial; another gcd only when a group is not divisible.
+// none) and the family divided by it. Cost: none beyond O(terms·deg·log terms) look-ups when
+// the family's shape shows there is no factor (a group c·s^a beside one with a constant term,
+// as in the usual characteristic polynomials); otherwise one gcd (against a fixed combination of
+// the groups) and one division per monomial, another gcd only when a group is not divisible.
 struct CommonFactorSplit {
   Polynomial factor;  // monic, in s
   PolynomialFamily rest;

@@ -24,16 +24,20 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
   int next = 0;
   const auto build = [&](const UncertainPolynomial& u, const char* letter, const char* base) {
     MultiPolynomial p(vars);
+    MultiPolynomial::Exponents e(static_cast<std::size_t>(vars), 0);
     for (int k = 0; k <= u.degree(); ++k) {
       const CoefficientRange& c = u.ascending[static_cast<std::size_t>(k)];
-      MultiPolynomial sk = MultiPolynomial::FromUnivariate(vars, fv::kS, Polynomial::Monomial(1, k));
-      if (c.is_exact()) {
-        p += sk * c.lo;
+      e[fv::kS] = k;
+      if (c.is_exact()) {  // c·s^k
+        p.AddTerm(e, c.lo);
         continue;
       }
       out.parameters.push_back({std::string(letter) + std::to_string(k),
                                 std::string(base) + "/" + std::to_string(u.degree() - k), c.lo, c.hi});
-      p += sk * MultiPolynomial::Variable(vars, fv::kFirstParameter + next++);
+      const auto parameter = static_cast<std::size_t>(fv::kFirstParameter + next++);
+      e[parameter] = 1;  // q·s^k
+      p.AddTerm(e, 1);
+      e[parameter] = 0;
     }
     return p;
   };
@@ -47,7 +51,7 @@ LoopFamily Finish(Loop loop, const Polynomial& known, const MultiPolynomial& p, 
   CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(p, parameters));
   LoopFamily f;
   f.loop = loop;
-  f.common_factor = known * split.factor;
+  f.common_factor = split.factor.degree() < 1 ? known : known * split.factor;  // the split's factor is monic
   f.common_factor_hurwitz = IsHurwitz(split.factor);
   f.reduced = std::move(split.rest);
   return f;
@@ -120,8 +124,8 @@ DobLoops BuildLoopFamilies(const DobProblem& problem) {
   }
   MultiPolynomial nn = in_s(nominal_numerator), dn = in_s(problem.nominal.denominator);
   MultiPolynomial inner = nn * plant.denominator * (qd - qn) + pn * dn * qn;
-  MultiPolynomial outer = in_s(out.controller.denominator) * inner + pn * in_s(problem.nominal.numerator) *
-                                                                         in_s(out.controller.numerator) * qd;
+  MultiPolynomial outer =
+      in_s(out.controller.denominator) * inner + pn * in_s(problem.nominal.numerator * out.controller.numerator) * qd;
   out.inner = Finish(Loop::kInner, known, inner, plant.parameters);
   out.outer = Finish(Loop::kOuter, known, outer, plant.parameters);
   return out;

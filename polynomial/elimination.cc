@@ -53,6 +53,22 @@ BivariatePolynomial FromKernel(const K2& p) {
   return BivariatePolynomial(std::move(c));
 }
 
+// b = λ·a for a rational λ: compared term by term (equal leading coefficients: equal terms;
+// otherwise a_k·lead(b) = b_k·lead(a)), stopping at the first difference.
+bool Proportional(const Polynomial& a, const Polynomial& b) {
+  if (a.degree() != b.degree()) return false;
+  const std::vector<Rational>&ca = a.coefficients(), &cb = b.coefficients();
+  const Rational &la = ca.back(), &lb = cb.back();
+  if (la == lb) return ca == cb;
+  Rational x, y;
+  for (std::size_t k = 0; k + 1 < ca.size(); ++k) {
+    mpq_mul(x.get_mpq_t(), ca[k].get_mpq_t(), lb.get_mpq_t());
+    mpq_mul(y.get_mpq_t(), cb[k].get_mpq_t(), la.get_mpq_t());
+    if (x != y) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Polynomial Gcd(const Polynomial& a, const Polynomial& b) {
@@ -62,6 +78,7 @@ Polynomial Gcd(const Polynomial& a, const Polynomial& b) {
     return p * Rational(1 / p.leading());
   }
   if (a.degree() == 0 || b.degree() == 0) return Polynomial::Constant(1);
+  if (Proportional(a, b)) return a * Rational(1 / a.leading());  // the plant's numerator is the nominal one
   // Most gcds asked for are 1 (no common factor): a modular certificate settles those cheaply.
   if (CertainlyCoprime(a, b)) return Polynomial::Constant(1);
   const auto small = [](const Polynomial& p) {

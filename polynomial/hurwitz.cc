@@ -221,8 +221,16 @@ bool IsHurwitz(const std::vector<Rational>& a) {
   // Scaling by the positive lcm of the denominators keeps the roots: the integer test decides.
   Integer lcm = 1;
   for (const auto& c : a) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
+  if (lcm == 1) {  // integers already: the numerators, by pointer
+    std::vector<mpz_srcptr> numerators(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) numerators[i] = a[i].get_num_mpz_t();
+    return IsHurwitz(numerators.data(), static_cast<int>(a.size()) - 1);
+  }
   std::vector<Integer> b(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) b[i] = a[i].get_num() * (lcm / a[i].get_den());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    mpz_divexact(b[i].get_mpz_t(), lcm.get_mpz_t(), a[i].get_den_mpz_t());
+    mpz_mul(b[i].get_mpz_t(), b[i].get_mpz_t(), a[i].get_num_mpz_t());
+  }
   return IsHurwitz(b);
 }
 

@@ -71,8 +71,31 @@ MultiPolynomial& MultiPolynomial::operator*=(const Rational& c) {
   return *this;
 }
 
+namespace {
+
+// The coefficient of a constant polynomial c ≠ 0 (one term, every exponent zero), else null.
+const Rational* ConstantValue(const std::map<MultiPolynomial::Exponents, Rational>& terms) {
+  if (terms.size() != 1) return nullptr;
+  const auto& [e, c] = *terms.begin();
+  for (int x : e) {
+    if (x != 0) return nullptr;
+  }
+  return &c;
+}
+
+}  // namespace
+
 MultiPolynomial operator*(const MultiPolynomial& a, const MultiPolynomial& b) {
   assert(a.num_variables_ == b.num_variables_);
+  // A constant factor (the loops' numerators once the shared factor is divided out are often 1)
+  // scales a copy: no exponent sums, no look-ups.
+  for (const auto& [constant, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    if (const Rational* c = ConstantValue(constant->terms_)) {
+      MultiPolynomial p = *other;
+      if (*c != 1) p *= *c;
+      return p;
+    }
+  }
   MultiPolynomial p(a.num_variables_);
   MultiPolynomial::Exponents e(static_cast<std::size_t>(a.num_variables_));
   Rational product;  // one temporary for the whole product, updated in place

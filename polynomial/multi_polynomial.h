@@ -35,6 +35,8 @@ class MultiPolynomial {
   const std::map<Exponents, Rational>& terms() const { return terms_; }
   int DegreeIn(int variable) const;  // -1 for the zero polynomial
 
+  // Adds c·x^e (e of size num_variables()), in place: no temporary polynomial. O(log terms).
+  void AddTerm(const Exponents& e, const Rational& c);
   MultiPolynomial& operator+=(const MultiPolynomial& other);
   MultiPolynomial& operator-=(const MultiPolynomial& other);
   MultiPolynomial& operator*=(const Rational& c);
@@ -66,7 +68,6 @@ class MultiPolynomial {
   Polynomial ToUnivariate(int variable) const;
 
  private:
-  void AddTerm(const Exponents& e, const Rational& c);
   int num_variables_;
   std::map<Exponents, Rational> terms_;
 };

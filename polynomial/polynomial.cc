@@ -95,6 +95,7 @@ Polynomial& Polynomial::operator*=(const Rational& c) {
     coefficients_.clear();
     return *this;
   }
+  if (c == 1) return *this;
   for (auto& a : coefficients_) a *= c;
   return *this;
 }
@@ -136,12 +137,24 @@ PolynomialDivision DivideWithRemainder(const Polynomial& a, const Polynomial& b)
   int db = b.degree();
   if (a.degree() < db) return {Polynomial(), a};
   std::vector<Rational> q(static_cast<std::size_t>(a.degree() - db) + 1);
-  Rational lead = b.leading();
+  const std::vector<Rational>& bc = b.coefficients();
+  const Rational& lead = bc.back();
+  const bool monic = lead == 1;  // the usual divisor (a monic gcd): no divisions
+  Rational product;
   for (int k = a.degree(); k >= db; --k) {
-    Rational factor = r[static_cast<std::size_t>(k)] / lead;
-    q[static_cast<std::size_t>(k - db)] = factor;
+    Rational& factor = q[static_cast<std::size_t>(k - db)];
+    if (monic) {
+      factor = r[static_cast<std::size_t>(k)];
+    } else {
+      mpq_div(factor.get_mpq_t(), r[static_cast<std::size_t>(k)].get_mpq_t(), lead.get_mpq_t());
+    }
     if (factor == 0) continue;
-    for (int j = 0; j <= db; ++j) r[static_cast<std::size_t>(k - db + j)] -= factor * b.coefficients()[static_cast<std::size_t>(j)];
+    // r −= factor·x^(k−db)·b below x^k (r's x^k term cancels and is dropped with the rest).
+    for (int j = 0; j < db; ++j) {
+      Rational& c = r[static_cast<std::size_t>(k - db + j)];
+      mpq_mul(product.get_mpq_t(), factor.get_mpq_t(), bc[static_cast<std::size_t>(j)].get_mpq_t());
+      mpq_sub(c.get_mpq_t(), c.get_mpq_t(), product.get_mpq_t());
+    }
   }
   r.resize(static_cast<std::size_t>(db));
   return {Polynomial(std::move(q)), Polynomial(std::move(r))};

@@ -48,6 +48,30 @@ TEST(SplitCommonFactorTest, SplitsWhatEveryMemberShares) {
   EXPECT_EQ(none.rest.coefficients, v.Family(rest + v.one).coefficients);
 }
 
+// The shape shortcut (a monomial group beside a constant term: no factor) must not hide a
+// factor s^j, nor one shared by groups that are all monomials but have no constant term.
+TEST(SplitCommonFactorTest, PowersOfSWithMonomialGroups) {
+  Vars v;
+  // s·(q1 s + g0): the groups q1·s² and g0·s are monomials, neither has a constant term.
+  CommonFactorSplit split = SplitCommonFactor(v.Family(v.s * (v.q1 * v.s + v.g)));
+  EXPECT_EQ(split.factor, Polynomial({0, 1}));
+  ASSERT_EQ(split.rest.degree(), 1);
+  EXPECT_EQ(split.rest.coefficients[1], v.q1);
+  EXPECT_EQ(split.rest.coefficients[0], v.g);
+  // s²·(q1 s + q2 + g0 s²) + s²: the same with a group (1·s²) beside them, factor s².
+  CommonFactorSplit square = SplitCommonFactor(v.Family(v.s * v.s * (v.q1 * v.s + v.q2 + v.g * v.s * v.s + v.one)));
+  EXPECT_EQ(square.factor, Polynomial({0, 0, 1}));
+  // q1·s + (s + 1)·g0: q1·s is a monomial group and g0·(s + 1) has a constant term: no factor,
+  // family unchanged.
+  const MultiPolynomial p = v.q1 * v.s + (v.s + v.one) * v.g;
+  CommonFactorSplit none = SplitCommonFactor(v.Family(p));
+  EXPECT_EQ(none.factor, Polynomial({1}));
+  EXPECT_EQ(none.rest.coefficients, v.Family(p).coefficients);
+  // (s + 2)·(q1 + g0·s) + 0: no monomial group, found by the gcd path.
+  CommonFactorSplit shared = SplitCommonFactor(v.Family((v.s + v.one * Rational(2)) * (v.q1 + v.g * v.s)));
+  EXPECT_EQ(shared.factor, Polynomial({2, 1}));
+}
+
 TEST(AffineFormTest, MultipliersInG0) {
   Vars v;
   // s^1 coefficient: 3 + g0·q1 − 2 q2 g0²

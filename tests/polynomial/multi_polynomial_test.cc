@@ -21,6 +21,23 @@ TEST(MultiPolynomialTest, ProductAndCoefficients) {
   EXPECT_TRUE((p - p).is_zero());
 }
 
+// A constant factor on either side scales the other polynomial; 1 leaves it as it is. Checked
+// term by term, and against the general product ((c + s)·p − s·p: neither factor constant).
+TEST(MultiPolynomialTest, ProductWithAConstant) {
+  MultiPolynomial s = MultiPolynomial::Variable(3, 0), g = MultiPolynomial::Variable(3, 1), q = MultiPolynomial::Variable(3, 2);
+  const MultiPolynomial p = s * s * g + q * Rational(-3) + g * Rational(1, 2) + MultiPolynomial::Constant(3, 7);
+  for (const Rational& c : {Rational(1), Rational(-5, 3), Rational(2)}) {
+    const MultiPolynomial k = MultiPolynomial::Constant(3, c);
+    MultiPolynomial expected(3);
+    for (const auto& [e, a] : p.terms()) expected.AddTerm(e, a * c);
+    EXPECT_EQ(k * p, expected) << c;
+    EXPECT_EQ(p * k, expected) << c;
+    EXPECT_EQ(k * p, (k + s) * p - s * p) << c;
+  }
+  EXPECT_EQ(MultiPolynomial::Constant(3, 4) * MultiPolynomial::Constant(3, Rational(1, 8)), MultiPolynomial::Constant(3, Rational(1, 2)));
+  EXPECT_TRUE((MultiPolynomial::Constant(3, 2) * MultiPolynomial(3)).is_zero());
+}
+
 TEST(MultiPolynomialTest, CollectAndSubstitute) {
   MultiPolynomial s = MultiPolynomial::Variable(2, 0), g = MultiPolynomial::Variable(2, 1);
   MultiPolynomial p = s * s * g + s * Rational(3) + g;  // g·(s^2 + 1) + 3s

@@ -41,6 +41,28 @@ TEST(PolynomialTest, DivisionAndGcd) {
   EXPECT_EQ(Gcd(P({2, 1}), P({3, 1})), P({1}));
 }
 
+// Division by a monic divisor (no divisions by the leading coefficient) and by a non-monic
+// one give q·b + r = a with deg r < deg b; proportional pairs (b = λ·a, answered without
+// the certificate or Euclid) give a made monic, also for λ < 0 and equal polynomials.
+TEST(PolynomialTest, DivisionIdentityAndProportionalGcd) {
+  const Polynomial a = P({Rational(7, 3), -2, 0, Rational(5, 2), 1, -4});
+  for (const Polynomial& b : {P({Rational(-1, 2), 1}), P({3, Rational(-2, 7), 1}), P({3, Rational(-2, 7), 6}),
+                              P({0, 0, Rational(-9, 4)}), P({Rational(1, 3)})}) {
+    PolynomialDivision d = DivideWithRemainder(a, b);
+    EXPECT_EQ(d.quotient * b + d.remainder, a) << b.ToString();
+    EXPECT_LT(d.remainder.degree(), b.degree()) << b.ToString();
+  }
+  EXPECT_EQ(DivideWithRemainder(P({-6, 11, -6, 1}), P({-2, 1})).quotient, P({3, -4, 1}));  // (x-1)(x-2)(x-3)/(x-2)
+  const Polynomial n = P({Rational(27, 2), 1});  // s + 13.5
+  EXPECT_EQ(Gcd(n, n), n);
+  EXPECT_EQ(Gcd(P({27, 2}), n), n);
+  EXPECT_EQ(Gcd(n, P({Rational(-27, 4), Rational(-1, 2)})), n);
+  EXPECT_EQ(Gcd(P({1, 3, 2}) * Rational(5, 7), P({1, 3, 2})), P({Rational(1, 2), Rational(3, 2), 1}));
+  // Same degree and leading coefficient but not proportional: the full path.
+  EXPECT_EQ(Gcd(P({2, 3, 1}), P({3, 4, 1})), P({1, 1}));  // (x+1)(x+2), (x+1)(x+3)
+  EXPECT_EQ(Gcd(P({2, 3, 1}), P({2, 4, 1})), P({1}));
+}
+
 // Gcd settles coprime pairs with a certificate modulo 2^61 − 1 and computes the rest; both
 // against Euclid over Q written out here, on random products with and without shared factors,
 // and on a leading coefficient the prime divides (no certificate possible: the full path).
