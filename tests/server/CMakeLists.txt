@@ -28,7 +28,7 @@ set_tests_properties(dashboard_test PROPERTIES TIMEOUT 300)
 # ordered_runner.h, operations.h): handlers without sockets, then over 127.0.0.1, then the CLI.
 dob_add_test(server_ops_test SOURCES ordered_runner_test.cc batch_sweep_handler_test.cc operations_test.cc
              LIBS dob::server nlohmann_json::nlohmann_json Threads::Threads)
-dob_add_test(server_ops_http_test SOURCES ops_http_test.cc
+dob_add_test(server_ops_http_test SOURCES ops_http_test.cc segments_http_test.cc
              LIBS dob::server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 add_test(NAME server_batch_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.sh $<TARGET_FILE:dob-analyze> ${PROJECT_SOURCE_DIR})

@@ -4,9 +4,8 @@
 #include <httplib.h>
 
 #include <nlohmann/json.hpp>
-#include <thread>
 
-#include "server/http_server.h"
+#include "serving_server.h"
 
 namespace dob {
 namespace {
@@ -14,15 +13,9 @@ namespace {
 using Json = nlohmann::json;
 
 TEST(FamilyHttpTest, RouteAnswersAndReportsProblems) {
-  HttpServerOptions options;
-  options.threads = 2;
-  options.access_log = false;
-  HttpServer server(options);
-  StatusOr<int> port = server.Bind("127.0.0.1", 0);
-  ASSERT_TRUE(port.ok()) << port.status().message();
-  std::thread serving([&] { server.Serve(); });
-  ASSERT_TRUE(server.WaitUntilRunning(5000));
-  httplib::Client client("127.0.0.1", *port);
+  testing::ServingServer server;
+  ASSERT_NE(server.port(), 0);
+  httplib::Client client("127.0.0.1", server.port());
   client.set_read_timeout(30);
 
   // s³ + g s² + s + 1: Routh gives g > 1.
@@ -60,9 +53,6 @@ TEST(FamilyHttpTest, RouteAnswersAndReportsProblems) {
   EXPECT_EQ(n["method"], "numeric");
   EXPECT_TRUE(n["witness"].is_object());
   EXPECT_EQ(n["search"]["numeric"], true);
-
-  server.Stop();
-  serving.join();
 }
 
 }  // namespace
