@@ -21,10 +21,11 @@ StatusOr<CoefficientRange> DecodeCoefficient(const JsonNode& n, const std::strin
     if (lo > hi) {
       return InvalidArgument("interval minimum " + ToString(lo) + " exceeds its maximum " + ToString(hi), pointer);
     }
-    return CoefficientRange{lo, hi};
+    return CoefficientRange{std::move(lo), std::move(hi)};
   }
   DOB_ASSIGN_OR_RETURN(Rational v, DecodeNumber(n, pointer, limits.number));
-  return CoefficientRange{v, v};
+  Rational copy = v;
+  return CoefficientRange{std::move(v), std::move(copy)};
 }
 
 // A descending coefficient list → ascending ranges.
@@ -34,11 +35,16 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
                                   "an array of coefficients in descending powers of s"));
   if (n.items.empty()) return InvalidArgument("the coefficient list is empty", pointer);
   UncertainPolynomial u;
-  for (std::size_t i = 0; i < n.items.size(); ++i) {
+  // Each coefficient goes straight to its ascending place (errors still in document order):
+  // Rational's move is not noexcept, so a growing vector or std::reverse would copy them all.
+  const std::size_t size = n.items.size();
+  u.ascending.resize(size);
+  for (std::size_t i = 0; i < size; ++i) {
     DOB_ASSIGN_OR_RETURN(CoefficientRange c, DecodeCoefficient(n.items[i], pointer + "/" + std::to_string(i), limits));
-    u.ascending.push_back(std::move(c));
+    CoefficientRange& place = u.ascending[size - 1 - i];
+    place.lo = std::move(c.lo);  // move assignment swaps: no allocation
+    place.hi = std::move(c.hi);
   }
-  std::reverse(u.ascending.begin(), u.ascending.end());
   return u;
 }
 
@@ -47,13 +53,14 @@ StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string&
                                            const char* why_exact) {
   DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits));
   std::vector<Rational> a;
+  a.reserve(u.ascending.size());
   for (int k = 0; k <= u.degree(); ++k) {
-    const CoefficientRange& c = u.ascending[static_cast<std::size_t>(k)];
+    CoefficientRange& c = u.ascending[static_cast<std::size_t>(k)];
     if (!c.is_exact()) {
       return InvalidArgument(std::string("an interval is not allowed here: ") + why_exact,
                              pointer + "/" + std::to_string(u.degree() - k));
     }
-    a.push_back(c.lo);
+    a.push_back(std::move(c.lo));
   }
   const bool leading_zero = a.back() == 0;
   Polynomial p(std::move(a));
