@@ -137,25 +137,28 @@ CommonFactorSplit SplitCommonFactor(PolynomialFamily family) {
 
 std::vector<AffineCoefficient> AffineForm(const PolynomialFamily& family) {
   std::vector<AffineCoefficient> out(family.coefficients.size());
-  const int m = static_cast<int>(family.parameters.size());
+  const std::size_t m = family.parameters.size();
+  // The g0 coefficients of each group: slot 0 the constant c_k, slot 1 + j the multiplier of
+  // q_j (affine: a term holds at most one parameter, to the first power).
+  std::vector<std::vector<Rational>> slots(m + 1);
   for (std::size_t k = 0; k < family.coefficients.size(); ++k) {
-    // Group by parameter exponents; the g0 polynomial of each group is the multiplier.
-    auto groups = family.coefficients[k].CollectIn(fv::kG0);
-    for (auto& [e, p] : groups) {
-      int which = -1;
-      for (int j = 0; j < m; ++j) {
-        if (e[static_cast<std::size_t>(fv::kFirstParameter + j)] == 0) continue;
-        assert(which == -1 && e[static_cast<std::size_t>(fv::kFirstParameter + j)] == 1);
-        which = j;
+    for (auto& slot : slots) slot.clear();
+    for (const auto& [e, c] : family.coefficients[k].terms()) {
+      std::size_t which = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        if (e[fv::kFirstParameter + j] == 0) continue;
+        assert(which == 0 && e[fv::kFirstParameter + j] == 1);
+        which = 1 + j;
       }
-      if (which == -1) {
-        out[k].constant = std::move(p);
-      } else {
-        out[k].terms.push_back({which, std::move(p)});
-      }
+      std::vector<Rational>& slot = slots[which];
+      const auto power = static_cast<std::size_t>(e[fv::kG0]);
+      if (slot.size() <= power) slot.resize(power + 1);
+      slot[power] = c;  // each (g0 power, parameter) is one term
     }
-    std::sort(out[k].terms.begin(), out[k].terms.end(),
-              [](const AffineCoefficient::Term& a, const AffineCoefficient::Term& b) { return a.parameter < b.parameter; });
+    out[k].constant = Polynomial(std::move(slots[0]));
+    for (std::size_t j = 0; j < m; ++j) {
+      if (!slots[1 + j].empty()) out[k].terms.push_back({static_cast<int>(j), Polynomial(std::move(slots[1 + j]))});
+    }
   }
   return out;
 }

@@ -59,6 +59,7 @@ Polynomial& Polynomial::AddMultiple(const Polynomial& p, const Rational& c) {
   if (p.coefficients_.size() > coefficients_.size()) coefficients_.resize(p.coefficients_.size());
   Rational term;
   for (std::size_t k = 0; k < p.coefficients_.size(); ++k) {
+    if (sgn(p.coefficients_[k]) == 0) continue;  // multipliers in g0 are mostly monomials
     MultiplyInto(term, p.coefficients_[k], c);
     mpq_add(coefficients_[k].get_mpq_t(), coefficients_[k].get_mpq_t(), term.get_mpq_t());
   }
