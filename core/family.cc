@@ -8,10 +8,10 @@ namespace dob {
 
 namespace fv = family_variable;
 
-PolynomialFamily PolynomialFamily::FromPolynomial(const MultiPolynomial& p, std::vector<UncertainParameter> parameters) {
+PolynomialFamily PolynomialFamily::FromPolynomial(MultiPolynomial p, std::vector<UncertainParameter> parameters) {
   PolynomialFamily f;
   f.parameters = std::move(parameters);
-  f.coefficients = p.CoefficientsIn(fv::kS);
+  f.coefficients = std::move(p).CoefficientsIn(fv::kS);
   return f;
 }
 

@@ -35,7 +35,7 @@ struct PolynomialFamily {
   int degree() const { return static_cast<int>(coefficients.size()) - 1; }
   int num_variables() const { return family_variable::kFirstParameter + static_cast<int>(parameters.size()); }
   // Builds the family from a MultiPolynomial in (s, g0, q): splits it by powers of s.
-  static PolynomialFamily FromPolynomial(const MultiPolynomial& p, std::vector<UncertainParameter> parameters);
+  static PolynomialFamily FromPolynomial(MultiPolynomial p, std::vector<UncertainParameter> parameters);
 };
 
 enum class FamilyStructure {

@@ -47,8 +47,8 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
 }
 
 // `p` is the characteristic polynomial divided by the monic `known` factor already.
-LoopFamily Finish(Loop loop, const Polynomial& known, const MultiPolynomial& p, const std::vector<UncertainParameter>& parameters) {
-  CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(p, parameters));
+LoopFamily Finish(Loop loop, const Polynomial& known, MultiPolynomial p, const std::vector<UncertainParameter>& parameters) {
+  CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(std::move(p), parameters));
   LoopFamily f;
   f.loop = loop;
   f.common_factor = split.factor.degree() < 1 ? known : known * split.factor;  // the split's factor is monic
@@ -126,8 +126,8 @@ DobLoops BuildLoopFamilies(const DobProblem& problem) {
   MultiPolynomial inner = nn * plant.denominator * (qd - qn) + pn * dn * qn;
   MultiPolynomial outer =
       in_s(out.controller.denominator) * inner + pn * in_s(problem.nominal.numerator * out.controller.numerator) * qd;
-  out.inner = Finish(Loop::kInner, known, inner, plant.parameters);
-  out.outer = Finish(Loop::kOuter, known, outer, plant.parameters);
+  out.inner = Finish(Loop::kInner, known, std::move(inner), plant.parameters);
+  out.outer = Finish(Loop::kOuter, known, std::move(outer), plant.parameters);
   return out;
 }
 

@@ -101,8 +101,9 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
 
 std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k, int d) {
   const int last = k * d;
-  std::vector<std::vector<Integer>> out(ascending.size(), std::vector<Integer>(static_cast<std::size_t>(last) + 1));
+  std::vector<std::vector<Integer>> out(ascending.size());
   for (std::size_t j = 0; j < ascending.size(); ++j) {
+    out[j].resize(static_cast<std::size_t>(last) + 1);  // zeros, initialised in place (no copies)
     const std::vector<Integer>& c = ascending[j];
     if (c.empty()) continue;  // the zero polynomial: zeros
     for (int x = 0; x <= last; ++x) {

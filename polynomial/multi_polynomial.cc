@@ -115,7 +115,21 @@ MultiPolynomial operator*(const MultiPolynomial& a, const MultiPolynomial& b) {
   return p;
 }
 
-std::vector<MultiPolynomial> MultiPolynomial::CoefficientsIn(int variable) const {
+std::vector<MultiPolynomial> MultiPolynomial::CoefficientsIn(int variable) && {
+  std::vector<MultiPolynomial> out(static_cast<std::size_t>(DegreeIn(variable) + 1), MultiPolynomial(num_variables_));
+  const auto v = static_cast<std::size_t>(variable);
+  while (!terms_.empty()) {
+    auto node = terms_.extract(terms_.begin());
+    auto& to = out[static_cast<std::size_t>(node.key()[v])].terms_;
+    node.key()[v] = 0;
+    // Keys arrive in increasing order within a coefficient when `variable` leads the
+    // exponents (s, as the families have it): the end is then the right place at once.
+    to.insert(to.end(), std::move(node));
+  }
+  return out;
+}
+
+std::vector<MultiPolynomial> MultiPolynomial::CoefficientsIn(int variable) const& {
   std::vector<MultiPolynomial> out(static_cast<std::size_t>(DegreeIn(variable) + 1), MultiPolynomial(num_variables_));
   for (const auto& [e, c] : terms_) {
     Exponents rest = e;

@@ -49,8 +49,10 @@ class MultiPolynomial {
   }
 
   // Coefficients in ascending powers of `variable`; each keeps the same variable layout with
-  // that variable's exponent zero. Cost O(terms).
-  std::vector<MultiPolynomial> CoefficientsIn(int variable) const;
+  // that variable's exponent zero. Cost O(terms·log terms); from an rvalue the terms move over
+  // (no coefficient is copied, no term allocated).
+  std::vector<MultiPolynomial> CoefficientsIn(int variable) const&;
+  std::vector<MultiPolynomial> CoefficientsIn(int variable) &&;
 
   // Groups the terms by the exponents of every variable except `variable` and returns, for
   // each group, the univariate polynomial in `variable` (key: exponents with that entry 0).
