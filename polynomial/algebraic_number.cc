@@ -281,6 +281,7 @@ double AlgebraicNumber::ToDouble() const {
 }
 
 std::string AlgebraicNumber::ToDecimal(int digits) const {
+  if (is_rational()) return dob::ToDecimal(lower_, digits);
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits + 1));
   const Rational width(Integer(1), scale);
@@ -291,6 +292,9 @@ std::string AlgebraicNumber::ToDecimal(int digits) const {
 }
 
 std::pair<std::string, std::string> AlgebraicNumber::DecimalInterval(int digits) const {
+  if (is_rational()) {
+    return {dob::ToDecimal(lower_, digits, DecimalRounding::kFloor), dob::ToDecimal(lower_, digits, DecimalRounding::kCeil)};
+  }
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
   const Rational width(Integer(1), scale);

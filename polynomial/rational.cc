@@ -4,9 +4,12 @@
 
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 
 namespace dob {
 namespace {
@@ -122,6 +125,14 @@ double NearestDouble(const Set& set) {
 }  // namespace
 
 double ToDouble(const Rational& q) {
+  // Numerator and denominator below 2^53 are exact doubles, and IEEE division rounds their
+  // quotient to nearest (ties to even), as MPFR would.
+  constexpr long kExact = 1L << 53;
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_fits_slong_p(num) && mpz_fits_slong_p(den)) {
+    const long n = mpz_get_si(num), d = mpz_get_si(den);
+    if (n > -kExact && n < kExact && d < kExact) return static_cast<double>(n) / static_cast<double>(d);
+  }
   return NearestDouble([&](mpfr_t x) { mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN); });
 }
 
@@ -146,11 +157,31 @@ std::string ToString(const Rational& q) {
   return q.get_str(10);
 }
 
+namespace {
+
+// 10^k, from a table for the digit counts the encoders use (read-only once built: thread-safe).
+void MultiplyByPowerOfTen(Integer& out, const Integer& n, int k) {
+  constexpr int kTabled = 64;
+  static const std::vector<Integer> powers = [] {
+    std::vector<Integer> p(kTabled + 1);
+    p[0] = 1;
+    for (int i = 1; i <= kTabled; ++i) p[static_cast<std::size_t>(i)] = p[static_cast<std::size_t>(i - 1)] * 10;
+    return p;
+  }();
+  if (k <= kTabled) {
+    mpz_mul(out.get_mpz_t(), n.get_mpz_t(), powers[static_cast<std::size_t>(k)].get_mpz_t());
+    return;
+  }
+  mpz_ui_pow_ui(out.get_mpz_t(), 10, static_cast<unsigned long>(k));
+  out *= n;
+}
+
+}  // namespace
+
 std::string ToDecimal(const Rational& q, int digits, DecimalRounding rounding) {
   // q·10^digits = num·10^digits / den, rounded in integers (no gcd: q is in lowest terms, den > 0).
   Integer scaled;
-  mpz_ui_pow_ui(scaled.get_mpz_t(), 10, static_cast<unsigned long>(digits));
-  scaled *= q.get_num();
+  MultiplyByPowerOfTen(scaled, q.get_num(), digits);
   const Integer& den = q.get_den();
   Integer n;
   switch (rounding) {
@@ -171,13 +202,24 @@ std::string ToDecimal(const Rational& q, int digits, DecimalRounding rounding) {
       break;
     }
   }
-  bool negative = n < 0;
-  std::string body = Integer(abs(n)).get_str(10);
+  // |n|'s digits, at least digits + 1 of them (leading zeros), then the point put in: one string.
+  const bool negative = sgn(n) < 0;
+  mpz_abs(n.get_mpz_t(), n.get_mpz_t());
+  const std::size_t width = mpz_sizeinbase(n.get_mpz_t(), 10);  // exact, or one too many
+  std::string text(width + 1, '\0');
+  mpz_get_str(text.data(), 10, n.get_mpz_t());
+  text.resize(std::strlen(text.c_str()));
+  const auto places = static_cast<std::size_t>(std::max(digits, 0));
+  if (digits > 0 && text.size() <= places) text.insert(0, places + 1 - text.size(), '0');
+  std::string out;
+  out.reserve(text.size() + 2);
+  if (negative) out.push_back('-');
+  out.append(text, 0, text.size() - places);
   if (digits > 0) {
-    if (static_cast<int>(body.size()) <= digits) body = std::string(digits + 1 - body.size(), '0') + body;
-    body = body.substr(0, body.size() - digits) + "." + body.substr(body.size() - digits);
+    out.push_back('.');
+    out.append(text, text.size() - places, places);
   }
-  return (negative ? "-" : "") + body;
+  return out;
 }
 
 Rational SimplestBetween(const Rational& a, const Rational& b) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -109,6 +110,29 @@ TEST(ToDoubleTest, RoundsToNearest) {
   EXPECT_EQ(ToDouble(Integer("-1000000000000000000000")), -1e21);
 }
 
+// ToDouble of a fraction is the nearest double (ties to even), on both of its paths (machine-word
+// parts below 2^53, and the rest), checked in exact arithmetic against the neighbouring doubles.
+TEST(ToDoubleTest, NearestOfFractions) {
+  const auto check = [](const Rational& q) {
+    const double d = ToDouble(q);
+    const Rational error = abs(Rational(d) - q);
+    EXPECT_LE(error, abs(Rational(std::nextafter(d, HUGE_VAL)) - q)) << q;
+    EXPECT_LE(error, abs(Rational(std::nextafter(d, -HUGE_VAL)) - q)) << q;
+  };
+  unsigned long state = 99;
+  const auto next = [&state](unsigned long bound) {
+    state = state * 6364136223846793005UL + 1442695040888963407UL;
+    return static_cast<long>((state >> 11) % bound);
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const unsigned long bound = trial % 2 == 0 ? (1UL << 53) : (1UL << 62);  // both paths
+    check(MakeRational(Integer(next(bound) - next(bound)), Integer(1 + next(bound))));
+  }
+  EXPECT_EQ(ToDouble(Rational(1, 3)), 1.0 / 3.0);
+  EXPECT_EQ(ToDouble(Rational(0)), 0.0);
+  EXPECT_EQ(ToDouble(MakeRational(Integer((1L << 53) - 1), Integer(1L << 52))), 2.0 - 0x1p-52);
+}
+
 TEST(ToDecimalTest, Rounding) {
   EXPECT_EQ(ToDecimal(Rational(2, 3), 4), "0.6667");
   EXPECT_EQ(ToDecimal(Rational(2, 3), 4, DecimalRounding::kFloor), "0.6666");
@@ -119,6 +143,15 @@ TEST(ToDecimalTest, Rounding) {
   EXPECT_EQ(ToDecimal(Rational(7, 2), 0), "4");
   EXPECT_EQ(ToDecimal(Rational(-1, 200), 2), "-0.01");  // halves round away from zero
   EXPECT_EQ(ToDecimal(Rational(-7, 2), 0), "-4");
+  EXPECT_EQ(ToDecimal(Rational(-1, 1000), 2), "0.00");  // rounds to zero: no sign
+  EXPECT_EQ(ToDecimal(Rational(1, 3), 30), "0." + std::string(30, '3'));
+  // Digit counts at powers of ten (GMP's size estimate may be one too many), beyond 2^64, and
+  // beyond the table of powers of ten (64 digits).
+  EXPECT_EQ(ToDecimal(Rational(99999, 1000), 3), "99.999");
+  EXPECT_EQ(ToDecimal(Rational(100000, 1000), 3), "100.000");
+  EXPECT_EQ(ToDecimal(Rational(Integer("-123456789012345678901234567890")), 1), "-123456789012345678901234567890.0");
+  EXPECT_EQ(ToDecimal(Rational(2, 3), 70), "0." + std::string(69, '6') + "7");
+  EXPECT_EQ(ToDecimal(Rational(-2, 3), 70, DecimalRounding::kCeil), "-0." + std::string(70, '6'));
   EXPECT_EQ(ToDecimal(MakeRational(1234567, 1000), 2), "1234.57");
   EXPECT_EQ(ToString(Rational(-6) / 4), "-3/2");
 }
