@@ -1,5 +1,7 @@
 #include "core/kharitonov.h"
 
+#include <algorithm>
+
 namespace dob {
 
 const char* KharitonovLabelName(KharitonovLabel label) {
@@ -23,6 +25,18 @@ bool TakesUpperBound(KharitonovLabel label, int k) {
   return kUpper[static_cast<int>(label)][k % 4];
 }
 
+namespace {
+
+// m(g0) > 0 at the sample (g0 > 0): no evaluation when every coefficient is non-negative (the
+// usual multipliers, c·g0^k with c > 0), which a non-zero m then is.
+bool PositiveAt(const Polynomial& m, const Rational& g0) {
+  const std::vector<Rational>& c = m.coefficients();
+  if (sgn(g0) > 0 && std::all_of(c.begin(), c.end(), [](const Rational& x) { return sgn(x) >= 0; })) return !m.is_zero();
+  return m.Evaluate(g0) > 0;
+}
+
+}  // namespace
+
 CoefficientBoundsInG0 IntervalHullBounds(const std::vector<AffineCoefficient>& form,
                                          const std::vector<UncertainParameter>& parameters,
                                          const Rational& sample_g0) {
@@ -31,7 +45,7 @@ CoefficientBoundsInG0 IntervalHullBounds(const std::vector<AffineCoefficient>& f
     Polynomial lo = coefficient.constant, hi = coefficient.constant;
     for (const auto& term : coefficient.terms) {
       const UncertainParameter& q = parameters[static_cast<std::size_t>(term.parameter)];
-      bool positive = term.multiplier.Evaluate(sample_g0) > 0;
+      bool positive = PositiveAt(term.multiplier, sample_g0);
       lo.AddMultiple(term.multiplier, positive ? q.lo : q.hi);
       hi.AddMultiple(term.multiplier, positive ? q.hi : q.lo);
     }

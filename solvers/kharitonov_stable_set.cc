@@ -39,12 +39,15 @@ class IntegerHull {
       }
     }
     const auto scale = [&](const std::vector<Polynomial>& side) {
-      std::vector<std::vector<Integer>> out;
-      for (const auto& c : side) {
-        std::vector<Integer> ints;
-        for (const auto& x : c.coefficients()) ints.push_back(x.get_num() * (lcm / x.get_den()));
+      std::vector<std::vector<Integer>> out(side.size());
+      for (std::size_t j = 0; j < side.size(); ++j) {
+        const std::vector<Rational>& c = side[j].coefficients();
+        std::vector<Integer>& ints = out[j];
         ints.resize(static_cast<std::size_t>(degree_) + 1);  // one length for all: D = degree_
-        out.push_back(std::move(ints));
+        for (std::size_t i = 0; i < c.size(); ++i) {  // num·(lcm/den), in place
+          mpz_divexact(ints[i].get_mpz_t(), lcm.get_mpz_t(), c[i].get_den_mpz_t());
+          mpz_mul(ints[i].get_mpz_t(), ints[i].get_mpz_t(), c[i].get_num_mpz_t());
+        }
       }
       return out;
     };

@@ -41,6 +41,18 @@ TEST(KharitonovTest, HullBoundsFollowMultiplierSign) {
   CoefficientBounds at = IntervalHullAt(form, q, 1);
   EXPECT_EQ(at.lo[0], 2);  // 5 + (−1)·3
   EXPECT_EQ(at.hi[0], 4);  // 5 + (−1)·1
+  // Multipliers with no negative coefficient (2·g0², told positive without evaluation) and a
+  // negative one (−g0): a_1 = 7 + 2g0²·q − g0·r, q ∈ [1, 3], r ∈ [2, 5], any g0 > 0.
+  std::vector<AffineCoefficient> two(1);
+  two[0].constant = Polynomial({7});
+  two[0].terms.push_back({0, Polynomial({0, 0, 2})});
+  two[0].terms.push_back({1, Polynomial({0, -1})});
+  const std::vector<UncertainParameter> qr = {{"q", "", 1, 3}, {"r", "", 2, 5}};
+  for (const Rational& g : {Rational(1, 7), Rational(3)}) {
+    CoefficientBoundsInG0 b = IntervalHullBounds(two, qr, g);
+    EXPECT_EQ(b.lo[0], Polynomial({7, -5, 2})) << g;
+    EXPECT_EQ(b.hi[0], Polynomial({7, -2, 6})) << g;
+  }
 }
 
 }  // namespace
