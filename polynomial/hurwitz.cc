@@ -41,7 +41,9 @@ Integer Determinant(std::vector<std::vector<Integer>>& m) {
 // (optional) receives Δ_2 = a4·a3 − a5·a2 on the way.
 void LastHurwitzMinor(const mpz_srcptr* a, int n, mpz_ptr out, mpz_ptr delta2 = nullptr) {
   assert(n >= 3 && n <= 5);
-  Integer t1, t2, t3;
+  // Scratch kept per thread: called for every node of every determinant and every gap test,
+  // the temporaries would otherwise be allocated and freed each time.
+  thread_local Integer t1, t2, t3;
   mpz_mul(t2.get_mpz_t(), a[2], a[1]);  // a2·a1 − a3·a0
   mpz_submul(t2.get_mpz_t(), a[3], a[0]);
   if (n == 3) {
@@ -251,7 +253,7 @@ bool IsHurwitz(const mpz_srcptr* a, int n) {
   // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
   // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2. With every
   // coefficient negative the test is on −a, whose minors are Δ_k(−a) = (−1)^k·Δ_k(a).
-  Integer delta, delta2;
+  thread_local Integer delta, delta2;  // scratch, as in LastHurwitzMinor
   LastHurwitzMinor(a, n, delta.get_mpz_t(), delta2.get_mpz_t());
   const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
   return flip * sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);

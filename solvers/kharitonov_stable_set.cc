@@ -71,51 +71,56 @@ class IntegerHull {
     return ScaledHurwitzDeterminantFromValues(values, k, degree_);
   }
 
-  bool AllKharitonovHurwitz(const Rational& g0) const {
-    const std::vector<Integer> powers = PowerProducts(g0);
-    const std::vector<Integer> lo = At(lo_, powers), hi = At(hi_, powers);
-    if (sgn(lo.back()) * sgn(hi.back()) <= 0) return false;  // see the rational version below
-    std::vector<mpz_srcptr> coefficients(lo.size());  // the Kharitonov polynomial, by pointer
+  // Not thread-safe (scratch below): one analysis, one thread.
+  bool AllKharitonovHurwitz(const Rational& g0) {
+    PowerProducts(g0);
+    At(lo_, lo_at_);
+    At(hi_, hi_at_);
+    if (sgn(lo_at_.back()) * sgn(hi_at_.back()) <= 0) return false;  // see the rational version below
+    pointers_.resize(lo_at_.size());  // the Kharitonov polynomial, by pointer
     for (KharitonovLabel label : kKharitonovLabels) {
-      for (std::size_t j = 0; j < lo.size(); ++j) {
-        coefficients[j] = KharitonovCoefficient(lo, hi, label, j).get_mpz_t();
+      for (std::size_t j = 0; j < lo_at_.size(); ++j) {
+        pointers_[j] = KharitonovCoefficient(lo_at_, hi_at_, label, j).get_mpz_t();
       }
-      if (!IsHurwitz(coefficients.data(), static_cast<int>(lo.size()) - 1)) return false;
+      if (!IsHurwitz(pointers_.data(), static_cast<int>(lo_at_.size()) - 1)) return false;
     }
     return true;
   }
 
  private:
-  // p^i·q^(D−i) for g0 = p/q, i = 0..D: shared by every coefficient of both sides.
-  std::vector<Integer> PowerProducts(const Rational& g0) const {
+  // powers_[i] = p^i·q^(D−i) for g0 = p/q, i = 0..D: shared by every coefficient of both sides.
+  void PowerProducts(const Rational& g0) {
     const Integer& p = g0.get_num();
     const Integer& q = g0.get_den();
     const auto d = static_cast<std::size_t>(degree_);
-    std::vector<Integer> out(d + 1);
-    out[d] = 1;
-    for (std::size_t i = d; i-- > 0;) mpz_mul(out[i].get_mpz_t(), out[i + 1].get_mpz_t(), q.get_mpz_t());  // q^(D−i)
-    Integer p_power = 1;
+    powers_.resize(d + 1);
+    powers_[d] = 1;
+    for (std::size_t i = d; i-- > 0;) mpz_mul(powers_[i].get_mpz_t(), powers_[i + 1].get_mpz_t(), q.get_mpz_t());  // q^(D−i)
+    p_power_ = 1;
     for (std::size_t i = 1; i <= d; ++i) {
-      mpz_mul(p_power.get_mpz_t(), p_power.get_mpz_t(), p.get_mpz_t());
-      mpz_mul(out[i].get_mpz_t(), out[i].get_mpz_t(), p_power.get_mpz_t());
+      mpz_mul(p_power_.get_mpz_t(), p_power_.get_mpz_t(), p.get_mpz_t());
+      mpz_mul(powers_[i].get_mpz_t(), powers_[i].get_mpz_t(), p_power_.get_mpz_t());
     }
-    return out;
   }
 
-  // Σ c_i·p^i·q^(D−i) for each coefficient: its value at p/q times q^D.
-  std::vector<Integer> At(const std::vector<std::vector<Integer>>& side, const std::vector<Integer>& powers) const {
-    std::vector<Integer> out(side.size());
+  // out[j] = Σ c_i·p^i·q^(D−i) for each coefficient j: its value at p/q times q^D.
+  void At(const std::vector<std::vector<Integer>>& side, std::vector<Integer>& out) const {
+    out.resize(side.size());
     for (std::size_t j = 0; j < side.size(); ++j) {
       const std::vector<Integer>& c = side[j];
+      out[j] = 0;
       for (std::size_t i = 0; i < c.size(); ++i) {
-        if (c[i] != 0) mpz_addmul(out[j].get_mpz_t(), c[i].get_mpz_t(), powers[i].get_mpz_t());  // in place
+        if (c[i] != 0) mpz_addmul(out[j].get_mpz_t(), c[i].get_mpz_t(), powers_[i].get_mpz_t());  // in place
       }
     }
-    return out;
   }
 
   int degree_ = 0;
   std::vector<std::vector<Integer>> lo_, hi_;
+  // Scratch of the gap test, kept so that its numbers reuse their limbs from sample to sample.
+  std::vector<Integer> powers_, lo_at_, hi_at_;
+  Integer p_power_;
+  std::vector<mpz_srcptr> pointers_;
   int values_k_ = 0;  // the k the node values below are for (0: none yet)
   std::vector<std::vector<Integer>> lo_values_, hi_values_;
 };
