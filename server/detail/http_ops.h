@@ -17,8 +17,11 @@
 //                   the rejection thread (Retry-After, Connection: close; probes still served)
 //                   and 411 for a body without Content-Length (chunked uploads would bypass the
 //                   body limits). Both leave the body unread, so the connection must close.
-//   PostRouting()   X-Request-Id and CORS headers on every answer, errors included.
-//   Log()           after the last byte: metrics, the JSON access-log line, in-flight count.
+//   PostRouting()   X-Request-Id and CORS headers on every answer, errors included; from a
+//                   connection's second answer on, corks its socket when the body is written
+//                   whole (TCP_CORK: head and body leave as one segment, see http_ops.cc).
+//   Log()           after the last byte: uncorks (sends the answer), metrics, the JSON
+//                   access-log line, in-flight count.
 // Thread safety: every member may be called from any server thread at once.
 #pragma once
 
