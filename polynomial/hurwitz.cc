@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <climits>
+#include <cstdint>
+#include <optional>
 
 namespace dob {
 namespace {
@@ -63,6 +66,92 @@ void LastHurwitzMinor(const mpz_srcptr* a, int n, mpz_ptr out, mpz_ptr delta2 = 
   }
 }
 
+// ScaledHurwitzDeterminantFromValues in machine words: node values below 2^63 (the interval
+// families' usual ones) give Δ_{n−1} and its interpolation in 128-bit integers most of the
+// time. Every operation is checked (GCC's __builtin_*_overflow), and the first overflow hands
+// the whole computation back to GMP, so the result is exact either way.
+__extension__ typedef __int128 Wide;  // __extension__: a GNU type, accepted under -Wpedantic
+__extension__ typedef unsigned __int128 UnsignedWide;
+
+bool Mul(Wide a, Wide b, Wide* out) { return !__builtin_mul_overflow(a, b, out); }
+bool Sub(Wide a, Wide b, Wide* out) { return !__builtin_sub_overflow(a, b, out); }
+bool Add(Wide a, Wide b, Wide* out) { return !__builtin_add_overflow(a, b, out); }
+
+// LastHurwitzMinor's closed forms (`delta2`, optional, as there); false on overflow.
+bool LastHurwitzMinorWide(const Wide* a, int n, Wide* out, Wide* delta2 = nullptr) {
+  Wide p, q, t2;
+  if (!Mul(a[2], a[1], &p) || !Mul(a[3], a[0], &q) || !Sub(p, q, &t2)) return false;
+  if (n == 3) {
+    *out = t2;
+    return true;
+  }
+  if (n == 4) {
+    Wide x, y, z;
+    return Mul(a[3], t2, &x) && Mul(a[1], a[1], &y) && Mul(a[4], y, &z) && Sub(x, z, out);
+  }
+  Wide t1, t3, x, y;
+  if (!(Mul(a[4], a[3], &p) && Mul(a[5], a[2], &q) && Sub(p, q, &t1) && Mul(a[4], a[1], &p) &&
+        Mul(a[5], a[0], &q) && Sub(p, q, &t3) && Mul(t1, t2, &x) && Mul(t3, t3, &y) && Sub(x, y, out))) {
+    return false;
+  }
+  if (delta2 != nullptr) *delta2 = t1;
+  return true;
+}
+
+Integer FromWide(Wide v) {
+  if (v >= LONG_MIN && v <= LONG_MAX) return Integer(static_cast<long>(v));
+  const bool negative = v < 0;
+  const UnsignedWide magnitude = negative ? -static_cast<UnsignedWide>(v) : static_cast<UnsignedWide>(v);
+  const std::uint64_t words[2] = {static_cast<std::uint64_t>(magnitude), static_cast<std::uint64_t>(magnitude >> 64)};
+  Integer out;
+  mpz_import(out.get_mpz_t(), 2, -1, sizeof(std::uint64_t), 0, 0, words);
+  if (negative) mpz_neg(out.get_mpz_t(), out.get_mpz_t());
+  return out;
+}
+
+// N!·Δ_{n−1} from the node values (see ScaledHurwitzDeterminantFromValues, which this mirrors
+// step by step), or nullopt when a value does not fit a long or an operation overflows.
+std::optional<std::vector<Integer>> ScaledLastMinorWide(const std::vector<const std::vector<Integer>*>& values, int n,
+                                                        int last) {
+  std::vector<Wide> f(static_cast<std::size_t>(last) + 1);
+  Wide a[6];
+  for (int x = 0; x <= last; ++x) {
+    for (int j = 0; j <= n; ++j) {
+      const mpz_srcptr v = (*values[static_cast<std::size_t>(j)])[static_cast<std::size_t>(x)].get_mpz_t();
+      if (!mpz_fits_slong_p(v)) return std::nullopt;
+      a[j] = mpz_get_si(v);
+    }
+    if (!LastHurwitzMinorWide(a, n, &f[static_cast<std::size_t>(x)])) return std::nullopt;
+  }
+  for (int level = 1; level <= last; ++level) {
+    for (int i = last; i >= level; --i) {
+      if (!Sub(f[static_cast<std::size_t>(i)], f[static_cast<std::size_t>(i - 1)], &f[static_cast<std::size_t>(i)])) {
+        return std::nullopt;
+      }
+    }
+  }
+  std::vector<Wide> u{f[static_cast<std::size_t>(last)]};
+  u.reserve(static_cast<std::size_t>(last) + 1);
+  Wide ratio = 1;
+  for (int i = last - 1; i >= 0; --i) {
+    if (!Mul(ratio, i + 1, &ratio)) return std::nullopt;
+    u.push_back(0);
+    for (std::size_t c = u.size() - 1; c >= 1; --c) {
+      Wide t;
+      if (!Mul(u[c], i, &t) || !Sub(u[c - 1], t, &u[c])) return std::nullopt;
+    }
+    Wide t;
+    if (!Mul(u[0], -i, &u[0]) || !Mul(f[static_cast<std::size_t>(i)], ratio, &t) || !Add(u[0], t, &u[0])) {
+      return std::nullopt;
+    }
+  }
+  while (u.size() > 1 && u.back() == 0) u.pop_back();
+  std::vector<Integer> out;
+  out.reserve(u.size());
+  for (Wide c : u) out.push_back(FromWide(c));
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::vector<Rational>> HurwitzMatrix(const std::vector<Rational>& a) {
@@ -108,11 +197,23 @@ std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<In
     out[j].resize(static_cast<std::size_t>(last) + 1);  // zeros, initialised in place (no copies)
     const std::vector<Integer>& c = ascending[j];
     if (c.empty()) continue;  // the zero polynomial: zeros
+    // Coefficients below 2^63: Horner in checked 128-bit arithmetic (GMP for a value that does
+    // not fit, below).
+    const bool words = std::all_of(c.begin(), c.end(), [](const Integer& x) { return x.fits_slong_p(); });
     for (int x = 0; x <= last; ++x) {
       Integer& v = out[j][static_cast<std::size_t>(x)];  // Horner, in place, from the top
       if (x == 0) {
         v = c.front();
         continue;
+      }
+      if (words) {
+        Wide w = c.back().get_si();
+        bool ok = true;
+        for (std::size_t i = c.size() - 1; ok && i-- > 0;) ok = Mul(w, x, &w) && Add(w, c[i].get_si(), &w);
+        if (ok) {
+          v = FromWide(w);
+          continue;
+        }
       }
       v = c.back();
       for (std::size_t i = c.size() - 1; i-- > 0;) {
@@ -140,9 +241,12 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   assert(k >= 1 && k <= n);
   // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
   const int last = k * d;
+  const bool closed_form = k == n - 1 && n >= 3 && n <= 5;  // LastHurwitzMinor
+  if (closed_form) {
+    if (std::optional<std::vector<Integer>> wide = ScaledLastMinorWide(values, n, last)) return std::move(*wide);
+  }
   std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
   std::vector<std::vector<Integer>> m;
-  const bool closed_form = k == n - 1 && n >= 3 && n <= 5;  // LastHurwitzMinor
   if (!closed_form) m.assign(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
   for (int x = 0; x <= last; ++x) {
     if (closed_form) {
@@ -253,9 +357,19 @@ bool IsHurwitz(const mpz_srcptr* a, int n) {
   // Liénard–Chipart: with every coefficient positive, Hurwitz iff Δ_{n−1} > 0, Δ_{n−3} > 0, …
   // — for n = 3, 4 only Δ_{n−1} (Δ_1 = a_{n−1} > 0 already), for n = 5 also Δ_2. With every
   // coefficient negative the test is on −a, whose minors are Δ_k(−a) = (−1)^k·Δ_k(a).
+  const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
+  // Coefficients below 2^63 (the gap tests' usual ones): the minors in checked 128-bit
+  // arithmetic, GMP when a value does not fit or a product overflows.
+  Wide w[6];
+  bool fits = true;
+  for (int i = 0; i <= n && fits; ++i) {
+    fits = mpz_fits_slong_p(a[i]) != 0;
+    if (fits) w[i] = mpz_get_si(a[i]);
+  }
+  Wide wide = 0, wide2 = 0;
+  if (fits && LastHurwitzMinorWide(w, n, &wide, &wide2)) return flip * ((wide > 0) - (wide < 0)) > 0 && (n != 5 || wide2 > 0);
   thread_local Integer delta, delta2;  // scratch, as in LastHurwitzMinor
   LastHurwitzMinor(a, n, delta.get_mpz_t(), delta2.get_mpz_t());
-  const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
   return flip * sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);
 }
 

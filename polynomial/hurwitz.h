@@ -41,6 +41,8 @@ std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<In
 
 // ScaledHurwitzDeterminant from the coefficients' node values (values[j] for coefficient j,
 // ascending in s, each of size k·d + 1, from ValuesAtNodes with the same k and d): N!·Δ_k.
+// Cost O(N·k³ + N²) integer operations; for Δ_{n−1} with n ≤ 5 and values below 2^63 in
+// checked 128-bit arithmetic unless that overflows (then GMP, from the start: exact either way).
 std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values, int k, int d);
 
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with

@@ -93,6 +93,29 @@ TEST(HurwitzDeterminantTest, ScaledIntegerForm) {
   for (int i = 0; i <= expected.degree(); ++i) EXPECT_EQ(Rational(d3[static_cast<std::size_t>(i)]), expected.coefficient(i));
 }
 
+// ValuesAtNodes against exact evaluation: small coefficients (128-bit Horner), coefficients
+// near 2^62 of degree 20 (Horner overflows 128 bits at the larger nodes: GMP) and beyond 2^64.
+TEST(HurwitzDeterminantTest, ValuesAtNodesAreTheValues) {
+  const Integer big("4611686018427387903");  // 2^62 − 1
+  const std::vector<std::vector<Integer>> polynomials = {
+      {5, -3, 7},
+      {},
+      {Integer(-2)},
+      std::vector<Integer>(21, big),
+      {Integer("-36893488147419103232"), 1, Integer("36893488147419103233")},
+  };
+  const int k = 3, d = 20;
+  const std::vector<std::vector<Integer>> values = ValuesAtNodes(polynomials, k, d);
+  ASSERT_EQ(values.size(), polynomials.size());
+  for (std::size_t j = 0; j < polynomials.size(); ++j) {
+    ASSERT_EQ(values[j].size(), static_cast<std::size_t>(k * d) + 1);
+    for (int x = 0; x <= k * d; ++x) {
+      const Rational expected = polynomials[j].empty() ? Rational(0) : FromIntegerCoefficients(polynomials[j]).Evaluate(x);
+      EXPECT_EQ(Rational(values[j][static_cast<std::size_t>(x)]), expected) << j << " at " << x;
+    }
+  }
+}
+
 // Δ_{n−1} in closed form for n = 3, 4, 5 (and by elimination for n = 6) against the pointwise
 // Bareiss determinant, on random integer coefficient polynomials in g, at non-node points.
 TEST(HurwitzDeterminantTest, ScaledClosedFormsAgreeWithElimination) {
@@ -101,12 +124,23 @@ TEST(HurwitzDeterminantTest, ScaledClosedFormsAgreeWithElimination) {
     state = state * 1103515245u + 12345u;
     return static_cast<int>((state >> 8) % static_cast<unsigned>(2 * bound + 1)) - bound;
   };
+  // Coefficient sizes: small (the 128-bit path throughout), about 2^20 and 2^40 (products that
+  // overflow 128 bits part-way for n = 4, 5: the GMP path takes over), and beyond 2^64 (GMP
+  // from the start).
+  const auto coefficient = [&next](int size) {
+    Integer c(next(30));
+    if (size >= 1) c = c * Integer(1L << 20) + next(1000);
+    if (size >= 2) c = c * Integer(1L << 20) + next(1000);
+    if (size >= 3) c = c * Integer("18446744073709551616") + next(1000);
+    return c;
+  };
   for (int n = 3; n <= 6; ++n) {
-    for (int trial = 0; trial < 40; ++trial) {
+    for (int trial = 0; trial < 80; ++trial) {
       const int d = 1 + trial % 2;
+      const int size = trial < 40 ? 0 : (trial / 10) % 4;
       std::vector<std::vector<Integer>> a(static_cast<std::size_t>(n) + 1);
       for (auto& c : a) {
-        for (int i = 0; i <= d; ++i) c.emplace_back(next(30));
+        for (int i = 0; i <= d; ++i) c.push_back(coefficient(size));
       }
       const int k = n - 1;
       const std::vector<Integer> u = ScaledHurwitzDeterminant(a, k);
@@ -164,13 +198,17 @@ TEST(IsHurwitzTest, AgreesWithTheHurwitzDeterminants) {
     std::vector<Rational> negated;
     for (const auto& c : a) negated.push_back(-c);
     EXPECT_EQ(IsHurwitz(negated), criterion) << "trial " << trial;
-    // The by-pointer form on the same polynomial in integers, both signs.
-    std::vector<Integer> ints = PrimitiveIntegerCoefficients(Polynomial(a));
-    for (int flip = 0; flip < 2; ++flip) {
-      std::vector<mpz_srcptr> pointers;
-      for (auto& c : ints) pointers.push_back(c.get_mpz_t());
-      EXPECT_EQ(IsHurwitz(pointers.data(), n), criterion) << "trial " << trial << " flip " << flip;
-      for (auto& c : ints) c = -c;
+    // The by-pointer form on the same polynomial in integers, both signs, and scaled by 2^40
+    // (minors beyond 128 bits: GMP after the machine-word attempt) and 2^70 (beyond a long).
+    for (const unsigned long shift : {0UL, 40UL, 70UL}) {
+      std::vector<Integer> ints = PrimitiveIntegerCoefficients(Polynomial(a));
+      for (auto& c : ints) mpz_mul_2exp(c.get_mpz_t(), c.get_mpz_t(), shift);
+      for (int flip = 0; flip < 2; ++flip) {
+        std::vector<mpz_srcptr> pointers;
+        for (auto& c : ints) pointers.push_back(c.get_mpz_t());
+        EXPECT_EQ(IsHurwitz(pointers.data(), n), criterion) << "trial " << trial << " flip " << flip << " shift " << shift;
+        for (auto& c : ints) c = -c;
+      }
     }
     (criterion ? stable : unstable) += 1;
   }
