@@ -51,7 +51,7 @@ LoopFamily Finish(Loop loop, const Polynomial& known, MultiPolynomial p, const s
   CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(std::move(p), parameters));
   LoopFamily f;
   f.loop = loop;
-  f.common_factor = split.factor.degree() < 1 ? known : known * split.factor;  // the split's factor is monic
+  f.common_factor = known * split.factor;
   f.common_factor_hurwitz = IsHurwitz(split.factor);
   f.reduced = std::move(split.rest);
   return f;

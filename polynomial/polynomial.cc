@@ -76,6 +76,9 @@ Polynomial& Polynomial::operator-=(const Polynomial& other) {
 
 Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   if (a.is_zero() || b.is_zero()) return {};
+  // A constant factor scales a copy (·1, the usual common factor, is then a copy).
+  if (a.degree() == 0) return b * a.coefficients_.front();
+  if (b.degree() == 0) return a * b.coefficients_.front();
   std::vector<Rational> c(a.coefficients_.size() + b.coefficients_.size() - 1);
   Rational term;
   for (std::size_t i = 0; i < a.coefficients_.size(); ++i) {

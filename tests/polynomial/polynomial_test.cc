@@ -21,6 +21,8 @@ TEST(PolynomialTest, ArithmeticIdentities) {
   EXPECT_EQ(a * b, P({-1, 0, 1}));
   Polynomial c = P({Rational(1, 5), -3, Rational(7, 2)});
   EXPECT_EQ((a + b) * c, a * c + b * c);
+  EXPECT_EQ(P({Rational(-2, 3)}) * c, P({Rational(-2, 15), 2, Rational(-7, 3)}));  // a constant on either side
+  EXPECT_EQ(c * P({1}), c);
   EXPECT_EQ(Power(b, 3), P({1, 3, 3, 1}));
   EXPECT_EQ(c.Evaluate(2), Rational(1, 5) - 6 + 14);
   EXPECT_EQ(P({5, 3, 4}).Derivative(), P({3, 8}));
