@@ -130,14 +130,8 @@ std::vector<MultiPolynomial> MultiPolynomial::CoefficientsIn(int variable) && {
 }
 
 std::vector<MultiPolynomial> MultiPolynomial::CoefficientsIn(int variable) const& {
-  std::vector<MultiPolynomial> out(static_cast<std::size_t>(DegreeIn(variable) + 1), MultiPolynomial(num_variables_));
-  for (const auto& [e, c] : terms_) {
-    Exponents rest = e;
-    int k = rest[static_cast<std::size_t>(variable)];
-    rest[static_cast<std::size_t>(variable)] = 0;
-    out[static_cast<std::size_t>(k)].AddTerm(rest, c);
-  }
-  return out;
+  MultiPolynomial copy = *this;
+  return std::move(copy).CoefficientsIn(variable);
 }
 
 std::map<MultiPolynomial::Exponents, Polynomial> MultiPolynomial::CollectIn(int variable) const {

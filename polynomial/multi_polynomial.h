@@ -50,7 +50,7 @@ class MultiPolynomial {
 
   // Coefficients in ascending powers of `variable`; each keeps the same variable layout with
   // that variable's exponent zero. Cost O(terms·log terms); from an rvalue the terms move over
-  // (no coefficient is copied, no term allocated).
+  // (no coefficient is copied, no term allocated), the const form splits a copy.
   std::vector<MultiPolynomial> CoefficientsIn(int variable) const&;
   std::vector<MultiPolynomial> CoefficientsIn(int variable) &&;
 

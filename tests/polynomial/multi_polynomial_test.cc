@@ -38,16 +38,23 @@ TEST(MultiPolynomialTest, ProductWithAConstant) {
   EXPECT_TRUE((MultiPolynomial::Constant(3, 2) * MultiPolynomial(3)).is_zero());
 }
 
-// From an rvalue the terms move into the coefficients: the same coefficients as from a const
-// polynomial, for the leading variable and for the others (whose keys arrive out of order).
+// Coefficients in each variable, from an rvalue (the terms move over) and from a const
+// polynomial: the leading variable and the others (whose keys arrive out of order).
 TEST(MultiPolynomialTest, CoefficientsOfAnRvalue) {
   MultiPolynomial s = MultiPolynomial::Variable(3, 0), g = MultiPolynomial::Variable(3, 1), q = MultiPolynomial::Variable(3, 2);
   const MultiPolynomial p = (s * s + g * q * Rational(-2, 3) + s * g * g + q + MultiPolynomial::Constant(3, 5)) * (s + q + g);
   for (int v = 0; v < 3; ++v) {
+    // Independently: each term c·x^e goes to coefficient e[v], with e[v] set to 0.
+    std::vector<MultiPolynomial> expected(static_cast<std::size_t>(p.DegreeIn(v) + 1), MultiPolynomial(3));
+    for (const auto& [e, c] : p.terms()) {
+      MultiPolynomial::Exponents rest = e;
+      rest[static_cast<std::size_t>(v)] = 0;
+      expected[static_cast<std::size_t>(e[static_cast<std::size_t>(v)])].AddTerm(rest, c);
+    }
     MultiPolynomial copy = p;
     const std::vector<MultiPolynomial> moved = std::move(copy).CoefficientsIn(v);
-    EXPECT_EQ(moved, p.CoefficientsIn(v)) << v;
-    EXPECT_EQ(moved.size(), static_cast<std::size_t>(p.DegreeIn(v) + 1)) << v;
+    EXPECT_EQ(moved, expected) << v;
+    EXPECT_EQ(p.CoefficientsIn(v), expected) << v;
   }
   EXPECT_TRUE(MultiPolynomial(3).CoefficientsIn(0).empty());
 }
