@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "proto/batch.h"
@@ -33,8 +34,8 @@ constexpr int kSocketUnknown = -1, kSocketNotFound = -2;
 struct ConnectionContext {
   bool reject_lane = false;  // admitted beyond max_inflight: answer 503
   bool unread_body = false;  // a refusal left the body unread: what follows is not a request
-  int answered = 0;          // responses begun on this connection (PostRouting)
-  int socket = kSocketUnknown;  // its descriptor, once looked up (ConnectionSocket)
+  bool answered = false;     // a response was begun on this connection (PostRouting)
+  int socket = kSocketUnknown;  // its descriptor, once looked up (FindConnectionSocket)
 };
 struct RequestContext {
   bool active = false;
@@ -265,7 +266,7 @@ void HttpOperations::PostRouting(const httplib::Request& req, httplib::Response&
     BeginRequest(req);                     // refused before routing (bad request line, ...)
   }
   res.set_header("X-Request-Id", t_request.id);
-  const bool kept_connection = t_connection.answered++ > 0;
+  const bool kept_connection = std::exchange(t_connection.answered, true);
   if (kept_connection && !res.body.empty()) {
     if (t_connection.socket == kSocketUnknown) t_connection.socket = FindConnectionSocket(req);
     if (t_connection.socket >= 0) {

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "bad_requests.h"
+#include "serving_server.h"
 
 namespace dob {
 namespace {
@@ -42,46 +43,17 @@ bool WaitFor(const std::function<bool()>& condition, int bound_ms = 20000) {
   return condition();
 }
 
-// A server of its own on a free loopback port, serving on a thread until destroyed.
-class TestServer {
+// A server of its own on a free loopback port (serving_server.h), with cpp-httplib clients.
+class TestServer : public testing::ServingServer {
  public:
-  explicit TestServer(HttpServerOptions options) : server_(std::move(options)) {
-    StatusOr<int> port = server_.Bind("127.0.0.1", 0);
-    EXPECT_TRUE(port.ok()) << port.status().message();
-    port_ = port.ok() ? *port : 0;
-    thread_ = std::thread([this] { served_ = server_.Serve(); });
-    EXPECT_TRUE(server_.WaitUntilRunning(5000));
-  }
-  ~TestServer() {
-    server_.Stop();
-    thread_.join();
-  }
-  static HttpServerOptions Quiet(int threads = 4) {
-    HttpServerOptions options;
-    options.threads = threads;
-    options.access_log = false;
-    return options;
-  }
+  using ServingServer::ServingServer;
   std::unique_ptr<httplib::Client> Client() const {
-    auto c = std::make_unique<httplib::Client>("127.0.0.1", port_);
+    auto c = std::make_unique<httplib::Client>("127.0.0.1", port());
     c->set_connection_timeout(5);
     c->set_read_timeout(60);
     c->set_write_timeout(60);
     return c;
   }
-  HttpServer& server() { return server_; }
-  int port() const { return port_; }
-  void JoinAfterStop() {
-    thread_.join();
-    thread_ = std::thread([] {});
-  }
-  bool served() const { return served_; }
-
- private:
-  HttpServer server_;
-  int port_ = 0;
-  std::thread thread_;
-  bool served_ = false;
 };
 
 // A plain TCP connection, for requests cpp-httplib's client cannot send half of.

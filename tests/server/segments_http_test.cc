@@ -90,7 +90,9 @@ TEST(ResponseSegmentsHttp, OneSegmentPerResponseOnAKeptConnection) {
       const std::string answer = analysis ? c.RoundTrip("POST", "/v1/g-lower", testing::kPaperRequest)
                                           : c.RoundTrip("GET", "/healthz", "");
       ASSERT_EQ(answer.rfind("HTTP/1.1 200", 0), 0u) << i << ": " << answer.substr(0, 200);
-      if (analysis) EXPECT_NE(answer.find("\"g_lower\":24.0173"), std::string::npos);
+      if (analysis) {
+        EXPECT_NE(answer.find("\"g_lower\":24.0173"), std::string::npos);
+      }
     }
     // One per response; uncorked it would be two (head, body). A slack of two for a 200 ms
     // stall between cpp-httplib's writes (the kernel then sends the corked head alone).
