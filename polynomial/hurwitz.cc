@@ -4,7 +4,6 @@
 #include <cassert>
 #include <climits>
 #include <cstdint>
-#include <optional>
 
 namespace dob {
 namespace {
@@ -44,9 +43,7 @@ Integer Determinant(std::vector<std::vector<Integer>>& m) {
 // (optional) receives Δ_2 = a4·a3 − a5·a2 on the way.
 void LastHurwitzMinor(const mpz_srcptr* a, int n, mpz_ptr out, mpz_ptr delta2 = nullptr) {
   assert(n >= 3 && n <= 5);
-  // Scratch kept per thread: called for every node of every determinant and every gap test,
-  // the temporaries would otherwise be allocated and freed each time.
-  thread_local Integer t1, t2, t3;
+  Integer t1, t2, t3;
   mpz_mul(t2.get_mpz_t(), a[2], a[1]);  // a2·a1 − a3·a0
   mpz_submul(t2.get_mpz_t(), a[3], a[0]);
   if (n == 3) {
@@ -109,47 +106,59 @@ Integer FromWide(Wide v) {
   return out;
 }
 
-// N!·Δ_{n−1} from the node values (see ScaledHurwitzDeterminantFromValues, which this mirrors
-// step by step), or nullopt when a value does not fit a long or an operation overflows.
-std::optional<std::vector<Integer>> ScaledLastMinorWide(const std::vector<const std::vector<Integer>*>& values, int n,
-                                                        int last) {
-  std::vector<Wide> f(static_cast<std::size_t>(last) + 1);
-  Wide a[6];
-  for (int x = 0; x <= last; ++x) {
-    for (int j = 0; j <= n; ++j) {
-      const mpz_srcptr v = (*values[static_cast<std::size_t>(j)])[static_cast<std::size_t>(x)].get_mpz_t();
-      if (!mpz_fits_slong_p(v)) return std::nullopt;
-      a[j] = mpz_get_si(v);
-    }
-    if (!LastHurwitzMinorWide(a, n, &f[static_cast<std::size_t>(x)])) return std::nullopt;
+// a[0..n] as machine words, false when one does not fit a long.
+bool ToWords(const mpz_srcptr* a, int n, Wide* words) {
+  for (int i = 0; i <= n; ++i) {
+    if (!mpz_fits_slong_p(a[i])) return false;
+    words[i] = mpz_get_si(a[i]);
   }
+  return true;
+}
+
+// The checked operations of Interpolate for GMP integers, which cannot overflow.
+bool Sub(const Integer& a, const Integer& b, Integer* out) {
+  mpz_sub(out->get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+  return true;
+}
+bool Add(const Integer& a, const Integer& b, Integer* out) {
+  mpz_add(out->get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+  return true;
+}
+bool Mul(const Integer& a, long b, Integer* out) {
+  mpz_mul_si(out->get_mpz_t(), a.get_mpz_t(), b);
+  return true;
+}
+bool Mul(const Integer& a, const Integer& b, Integer* out) {
+  mpz_mul(out->get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+  return true;
+}
+
+// The polynomial f of degree ≤ N from its values f[x] at x = 0..N, times N!, ascending, in
+// integers throughout, into `u`; f is overwritten. In T = Integer or Wide (false when a Wide
+// operation overflows).
+template <class T>
+bool Interpolate(std::vector<T>& f, int last, std::vector<T>& u) {
+  // Forward differences: f[i] becomes Δ^i f(0), integers, and f(x) = Σ Δ^i f(0)·C(x, i).
   for (int level = 1; level <= last; ++level) {
     for (int i = last; i >= level; --i) {
-      if (!Sub(f[static_cast<std::size_t>(i)], f[static_cast<std::size_t>(i - 1)], &f[static_cast<std::size_t>(i)])) {
-        return std::nullopt;
-      }
+      if (!Sub(f[static_cast<std::size_t>(i)], f[static_cast<std::size_t>(i - 1)], &f[static_cast<std::size_t>(i)])) return false;
     }
   }
-  std::vector<Wide> u{f[static_cast<std::size_t>(last)]};
+  // N!·f(x) = U_0 with U_N = Δ^N f(0), U_i = Δ^i f(0)·N!/i! + (x − i)·U_{i+1}.
+  u.assign(1, f[static_cast<std::size_t>(last)]);
   u.reserve(static_cast<std::size_t>(last) + 1);
-  Wide ratio = 1;
+  T ratio(1), t;  // ratio = N!/i!
   for (int i = last - 1; i >= 0; --i) {
-    if (!Mul(ratio, i + 1, &ratio)) return std::nullopt;
-    u.push_back(0);
+    if (!Mul(ratio, i + 1, &ratio)) return false;
+    // u ← (x − i)·u + f_i·N!/i!, in place from the top: u[c] ← u[c−1] − i·u[c].
+    u.emplace_back(0);
     for (std::size_t c = u.size() - 1; c >= 1; --c) {
-      Wide t;
-      if (!Mul(u[c], i, &t) || !Sub(u[c - 1], t, &u[c])) return std::nullopt;
+      if (!Mul(u[c], i, &t) || !Sub(u[c - 1], t, &u[c])) return false;
     }
-    Wide t;
-    if (!Mul(u[0], -i, &u[0]) || !Mul(f[static_cast<std::size_t>(i)], ratio, &t) || !Add(u[0], t, &u[0])) {
-      return std::nullopt;
-    }
+    if (!Mul(u[0], -i, &u[0]) || !Mul(f[static_cast<std::size_t>(i)], ratio, &t) || !Add(u[0], t, &u[0])) return false;
   }
   while (u.size() > 1 && u.back() == 0) u.pop_back();
-  std::vector<Integer> out;
-  out.reserve(u.size());
-  for (Wide c : u) out.push_back(FromWide(c));
-  return out;
+  return true;
 }
 
 }  // namespace
@@ -242,8 +251,26 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
   const int last = k * d;
   const bool closed_form = k == n - 1 && n >= 3 && n <= 5;  // LastHurwitzMinor
+  const auto node = [&values, n](int x, mpz_srcptr* a) {
+    for (int j = 0; j <= n; ++j) a[j] = (*values[static_cast<std::size_t>(j)])[static_cast<std::size_t>(x)].get_mpz_t();
+  };
   if (closed_form) {
-    if (std::optional<std::vector<Integer>> wide = ScaledLastMinorWide(values, n, last)) return std::move(*wide);
+    // Machine words first: Δ_{n−1} at the nodes and the interpolation in checked 128-bit
+    // arithmetic; a value beyond a long or any overflow leaves it to GMP below.
+    std::vector<Wide> f(static_cast<std::size_t>(last) + 1), u;
+    bool fits = true;
+    for (int x = 0; x <= last && fits; ++x) {
+      mpz_srcptr a[6];
+      Wide w[6];
+      node(x, a);
+      fits = ToWords(a, n, w) && LastHurwitzMinorWide(w, n, &f[static_cast<std::size_t>(x)]);
+    }
+    if (fits && Interpolate(f, last, u)) {
+      std::vector<Integer> out;
+      out.reserve(u.size());
+      for (Wide c : u) out.push_back(FromWide(c));
+      return out;  // N!·Δ_k, ascending
+    }
   }
   std::vector<Integer> f(static_cast<std::size_t>(last) + 1);
   std::vector<std::vector<Integer>> m;
@@ -251,7 +278,7 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   for (int x = 0; x <= last; ++x) {
     if (closed_form) {
       mpz_srcptr a[6];
-      for (int j = 0; j <= n; ++j) a[j] = (*values[static_cast<std::size_t>(j)])[static_cast<std::size_t>(x)].get_mpz_t();
+      node(x, a);
       LastHurwitzMinor(a, n, f[static_cast<std::size_t>(x)].get_mpz_t());
       continue;
     }
@@ -268,26 +295,8 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
     }
     f[static_cast<std::size_t>(x)] = Determinant(m);
   }
-  // Forward differences: f[i] becomes Δ^i f(0), integers, and f(x) = Σ Δ^i f(0)·C(x, i).
-  for (int level = 1; level <= last; ++level) {
-    for (int i = last; i >= level; --i) f[static_cast<std::size_t>(i)] -= f[static_cast<std::size_t>(i - 1)];
-  }
-  // N!·f(x) = U_0 with U_N = Δ^N f(0), U_i = Δ^i f(0)·N!/i! + (x − i)·U_{i+1}: integers throughout.
-  std::vector<Integer> u{f[static_cast<std::size_t>(last)]};
-  u.reserve(static_cast<std::size_t>(last) + 1);
-  Integer ratio = 1, t;  // ratio = N!/i!
-  for (int i = last - 1; i >= 0; --i) {
-    mpz_mul_ui(ratio.get_mpz_t(), ratio.get_mpz_t(), static_cast<unsigned long>(i + 1));
-    // u ← (x − i)·u + f_i·N!/i!, in place from the top: u[c] ← u[c−1] − i·u[c].
-    u.emplace_back(0);
-    for (std::size_t c = u.size() - 1; c >= 1; --c) {
-      mpz_mul_si(t.get_mpz_t(), u[c].get_mpz_t(), i);
-      mpz_sub(u[c].get_mpz_t(), u[c - 1].get_mpz_t(), t.get_mpz_t());
-    }
-    mpz_mul_si(u[0].get_mpz_t(), u[0].get_mpz_t(), -i);
-    mpz_addmul(u[0].get_mpz_t(), f[static_cast<std::size_t>(i)].get_mpz_t(), ratio.get_mpz_t());
-  }
-  while (u.size() > 1 && u.back() == 0) u.pop_back();
+  std::vector<Integer> u;
+  Interpolate(f, last, u);  // GMP: cannot fail
   return u;  // N!·Δ_k, ascending
 }
 
@@ -360,15 +369,9 @@ bool IsHurwitz(const mpz_srcptr* a, int n) {
   const int flip = sign < 0 && (n - 1) % 2 == 1 ? -1 : 1;
   // Coefficients below 2^63 (the gap tests' usual ones): the minors in checked 128-bit
   // arithmetic, GMP when a value does not fit or a product overflows.
-  Wide w[6];
-  bool fits = true;
-  for (int i = 0; i <= n && fits; ++i) {
-    fits = mpz_fits_slong_p(a[i]) != 0;
-    if (fits) w[i] = mpz_get_si(a[i]);
-  }
-  Wide wide = 0, wide2 = 0;
-  if (fits && LastHurwitzMinorWide(w, n, &wide, &wide2)) return flip * ((wide > 0) - (wide < 0)) > 0 && (n != 5 || wide2 > 0);
-  thread_local Integer delta, delta2;  // scratch, as in LastHurwitzMinor
+  Wide w[6], wide = 0, wide2 = 0;
+  if (ToWords(a, n, w) && LastHurwitzMinorWide(w, n, &wide, &wide2)) return flip * ((wide > 0) - (wide < 0)) > 0 && (n != 5 || wide2 > 0);
+  Integer delta, delta2;
   LastHurwitzMinor(a, n, delta.get_mpz_t(), delta2.get_mpz_t());
   return flip * sgn(delta) > 0 && (n != 5 || sgn(delta2) > 0);
 }
