@@ -343,10 +343,7 @@ bool IsHurwitz(const std::vector<Rational>& a) {
     return IsHurwitz(numerators.data(), static_cast<int>(a.size()) - 1);
   }
   std::vector<Integer> b(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    mpz_divexact(b[i].get_mpz_t(), lcm.get_mpz_t(), a[i].get_den_mpz_t());
-    mpz_mul(b[i].get_mpz_t(), b[i].get_mpz_t(), a[i].get_num_mpz_t());
-  }
+  for (std::size_t i = 0; i < a.size(); ++i) ScaleToInteger(b[i], a[i], lcm);
   return IsHurwitz(b);
 }
 

@@ -245,8 +245,7 @@ std::vector<Integer> PrimitiveIntegerCoefficients(const Polynomial& p) {
     if (integral) {
       n = c.get_num();
     } else {
-      mpz_divexact(n.get_mpz_t(), lcm_den.get_mpz_t(), c.get_den_mpz_t());
-      mpz_mul(n.get_mpz_t(), n.get_mpz_t(), c.get_num_mpz_t());
+      ScaleToInteger(n, c, lcm_den);
     }
     if (content != 1) mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), n.get_mpz_t());
     out.push_back(std::move(n));

@@ -51,6 +51,13 @@ double ToDouble(const Integer& n);  // the nearest double, as for a Rational
 // Cost: one step per partial quotient of the bounds.
 Rational SimplestBetween(const Rational& a, const Rational& b);
 
+// out = x·m as an integer, for m a multiple of x's denominator (the lcm of several): num·(m/den),
+// in place, without a gcd. out may not alias m.
+inline void ScaleToInteger(Integer& out, const Rational& x, const Integer& m) {
+  mpz_divexact(out.get_mpz_t(), m.get_mpz_t(), x.get_den_mpz_t());
+  mpz_mul(out.get_mpz_t(), out.get_mpz_t(), x.get_num_mpz_t());
+}
+
 // out = a·b (out may alias neither), skipping mpq_mul's gcds when both operands are integers or
 // one of them is 1: the symbolic products of the loop construction are mostly such.
 inline void MultiplyInto(Rational& out, const Rational& a, const Rational& b) {

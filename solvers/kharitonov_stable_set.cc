@@ -44,10 +44,7 @@ class IntegerHull {
         const std::vector<Rational>& c = side[j].coefficients();
         std::vector<Integer>& ints = out[j];
         ints.resize(static_cast<std::size_t>(degree_) + 1);  // one length for all: D = degree_
-        for (std::size_t i = 0; i < c.size(); ++i) {  // num·(lcm/den), in place
-          mpz_divexact(ints[i].get_mpz_t(), lcm.get_mpz_t(), c[i].get_den_mpz_t());
-          mpz_mul(ints[i].get_mpz_t(), ints[i].get_mpz_t(), c[i].get_num_mpz_t());
-        }
+        for (std::size_t i = 0; i < c.size(); ++i) ScaleToInteger(ints[i], c[i], lcm);
       }
       return out;
     };
