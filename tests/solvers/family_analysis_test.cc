@@ -347,7 +347,9 @@ TEST(FamilySearchTest, PolynomialDependenceInsideTheBox) {
 // stable family (ε = −1/10) with a budget no 50 ms could spend.
 TEST(FamilySearchTest, DeadlineIsAStatusNotAnAnswer) {
   FamilyOptions options;
-  options.deadline = std::chrono::milliseconds(50);
+  // 1 ms: the search is cut short whatever the machine's speed (50 ms became enough to finish
+  // it once the Hurwitz tests ran in machine words).
+  options.deadline = std::chrono::milliseconds(1);
   options.search.max_evaluations = 100000000;
   Status s = AnalyzeError(Problem(BarmishMultilinear("(-1/10)"), kUnitSquare), options);
   EXPECT_EQ(s.code(), StatusCode::kDeadlineExceeded) << s.message();
