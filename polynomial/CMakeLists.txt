@@ -1,7 +1,7 @@
 # dob::polynomial — exact numbers and polynomials. CGAL is private to real_roots.cc and
 # elimination.cc (the only two CGAL translation units: each costs ~15 s and ~600 MB to compile).
 add_library(dob_polynomial
-  status.cc rational.cc polynomial.cc multi_polynomial.cc expression.cc hurwitz.cc algebraic_number.cc real_roots.cc
+  status.cc deadline.cc rational.cc polynomial.cc multi_polynomial.cc expression.cc hurwitz.cc algebraic_number.cc real_roots.cc
   bivariate.cc elimination.cc)
 add_library(dob::polynomial ALIAS dob_polynomial)
 target_include_directories(dob_polynomial PUBLIC ${PROJECT_SOURCE_DIR})

@@ -43,7 +43,7 @@ std::optional<HttpReply> PrepareBatch(std::string_view body, std::optional<std::
   return std::nullopt;
 }
 
-std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config) {
+std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config, const Deadline& deadline) {
   try {
     if (line.text.size() > config.decode.json.max_bytes) {
       return EncodeBatchError("null", line.number,
@@ -56,7 +56,7 @@ std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config) 
     if (!decoded.request.ok()) {
       return EncodeBatchError(decoded.id_json, line.number, EncodeProblem(decoded.request.status()));
     }
-    HttpReply reply = HandleGLowerRequest(*decoded.request, config);
+    HttpReply reply = HandleGLowerRequest(*decoded.request, config, deadline);
     if (reply.status == 200) return EncodeBatchResult(decoded.id_json, line.number, reply.body);
     return EncodeBatchError(decoded.id_json, line.number, reply.body);
   } catch (const std::exception& e) {
@@ -67,13 +67,13 @@ std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config) 
 }
 
 BatchStats RunBatch(const std::vector<BatchLine>& lines, const ServiceConfig& config,
-                    const std::function<bool(std::string_view)>& emit) {
+                    const std::function<bool(std::string_view)>& emit, const Deadline& batch) {
   BatchStats stats;
   OrderedRunOptions options;
   options.workers = config.batch.workers;
   options.window = config.batch.window;
   OrderedRunStats run = RunInOrder(
-      lines.size(), options, [&](std::size_t i) { return AnswerBatchLine(lines[i], config); },
+      lines.size(), options, [&](std::size_t i) { return AnswerBatchLine(lines[i], config, batch.Within(config.time_limit)); },
       [&](std::size_t, std::string&& line) {
         ++(IsErrorLine(line) ? stats.errors : stats.results);
         return emit(line);

@@ -42,14 +42,15 @@ std::optional<HttpReply> PrepareBatch(std::string_view body, std::optional<std::
                                       const ServiceConfig& config, std::vector<BatchLine>& lines);
 
 // The output line (without "\n") for one input line: decode → Analyze → encode, as
-// POST /v1/g-lower. Never throws.
-std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config);
+// POST /v1/g-lower, under `deadline` (the line's own). Never throws.
+std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config, const Deadline& deadline);
 
 // Answers every line on config.batch.workers threads and calls emit with each output line
 // (without "\n") in input order, on the calling thread. emit returning false stops the batch:
-// no further line is started (BatchStats::skipped counts them).
+// no further line is started (BatchStats::skipped counts them). Each line's deadline is
+// config.time_limit from its start, and never later than `batch` (the whole request's).
 BatchStats RunBatch(const std::vector<BatchLine>& lines, const ServiceConfig& config,
-                    const std::function<bool(std::string_view)>& emit);
+                    const std::function<bool(std::string_view)>& emit, const Deadline& batch = Deadline::Never());
 
 // The whole batch at once, for tests and small batches: 200 application/x-ndjson with every
 // output line followed by "\n" (an empty body for a batch of blank lines), or the refusal.

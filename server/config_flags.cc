@@ -27,7 +27,9 @@ const std::vector<LimitFlag>& Flags() {
        [](ServiceConfig& c, long v) { c.decode.number.max_length = static_cast<std::size_t>(v); }},
       {"max-exponent", "DOB_MAX_EXPONENT", 1, 100000, [](ServiceConfig& c, long v) { c.decode.number.max_exponent = static_cast<int>(v); }},
       {"deadline-ms", "DOB_DEADLINE_MS", 1, 3600000,
-       [](ServiceConfig& c, long v) { c.analysis.deadline = std::chrono::milliseconds(v); }},
+       [](ServiceConfig& c, long v) { c.time_limit = std::chrono::milliseconds(v); }},
+      {"batch-deadline-ms", "DOB_BATCH_DEADLINE_MS", 1, 86400000,
+       [](ServiceConfig& c, long v) { c.batch.time_limit = std::chrono::milliseconds(v); }},
       {"max-batch-lines", "DOB_MAX_BATCH_LINES", 1, 1000000,
        [](ServiceConfig& c, long v) { c.batch.max_lines = static_cast<std::size_t>(v); }},
       {"max-batch-bytes", "DOB_MAX_BATCH_BYTES", 64, 1L << 30,
@@ -84,7 +86,9 @@ std::string LimitFlagsHelp() {
          "  --max-json-depth N    JSON nesting depth (default 32)\n"
          "  --max-number-chars N  characters of one number or expression (default 10000)\n"
          "  --max-exponent N      largest |exponent| of a number such as 1e-3 (default 400)\n"
-         "  --deadline-ms N       wall-clock budget of one analysis (default 10000; each batch line, each sweep point)\n"
+         "  --deadline-ms N       time limit of one request, from its first byte to its last (default 10000;\n"
+         "                        also of each batch line's and sweep point's analysis)\n"
+         "  --batch-deadline-ms N time limit of one whole batch or sweep request (default 300000)\n"
          "  --max-batch-lines N   request lines of one batch (default 10000)\n"
          "  --max-batch-bytes N   body of one batch (default 67108864)\n"
          "  --batch-workers N     threads analysing one batch's lines or one sweep's points (default 2)\n"

@@ -7,6 +7,10 @@
 namespace dob {
 
 HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, bool pretty) {
+  return HandleFamily(body, config, Deadline::In(config.time_limit), pretty);
+}
+
+HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
   if (body.size() > config.decode.json.max_bytes) {
     return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
                                       std::to_string(config.decode.json.max_bytes)),
@@ -14,7 +18,7 @@ HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, bool 
   }
   StatusOr<FamilyRequest> request = DecodeFamilyRequest(body, {config.decode, config.analysis.limits, {}});
   if (!request.ok()) return ProblemReply(request.status());
-  FamilyOptions options{config.analysis.limits, config.analysis.deadline, request->method, request->margin, {}};
+  FamilyOptions options{config.analysis.limits, deadline, request->method, request->margin, {}};
   StatusOr<FamilyResult> result = AnalyzeFamily(request->problem, options);
   if (!result.ok()) return ProblemReply(result.status());
   return {200, kJsonContentType, EncodeFamilyResult(*result, pretty ? 2 : -1)};

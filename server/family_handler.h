@@ -12,6 +12,9 @@ namespace dob {
 
 // 200 with the answer, 413 for an oversized body, otherwise the problem for the Status
 // (HttpStatusFor). `pretty` indents the JSON.
+// `deadline` is the request's own (504 once it passes); without it, one of config.time_limit
+// starts now.
+HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty = false);
 HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, bool pretty = false);
 
 }  // namespace dob

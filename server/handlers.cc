@@ -11,6 +11,8 @@ Status ServiceConfig::Validate() const {
   if (batch.max_lines < 1 || batch.max_bytes < 1) return InvalidArgument("the batch limits must be at least 1");
   if (batch.workers < 1 || batch.workers > 64) return InvalidArgument("the batch workers must be from 1 to 64");
   if (batch.window < 1) return InvalidArgument("the batch window must be at least 1");
+  if (batch.time_limit.count() < 1) return InvalidArgument("the batch time limit must be at least 1 ms");
+  if (time_limit.count() < 1) return InvalidArgument("the time limit must be at least 1 ms");
   return Status::Ok();
 }
 
@@ -19,6 +21,10 @@ HttpReply ProblemReply(const Status& status, int http_status) {
 }
 
 HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, bool pretty) {
+  return HandleGLower(body, config, Deadline::In(config.time_limit), pretty);
+}
+
+HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
   if (body.size() > config.decode.json.max_bytes) {
     return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
                                       std::to_string(config.decode.json.max_bytes)),
@@ -26,11 +32,12 @@ HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, bool 
   }
   StatusOr<GLowerRequest> request = DecodeGLowerRequest(body, config.decode);
   if (!request.ok()) return ProblemReply(request.status());
-  return HandleGLowerRequest(*request, config, pretty);
+  return HandleGLowerRequest(*request, config, deadline, pretty);
 }
 
-AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceConfig& config) {
+AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline) {
   AnalysisOptions options = config.analysis;
+  options.deadline = deadline;
   options.method = request.method;
   options.at_g0 = request.at_g0;
   options.margins_g0 = request.margins_g0;
@@ -38,8 +45,9 @@ AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceCo
   return options;
 }
 
-HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig& config, bool pretty) {
-  StatusOr<AnalysisResult> result = Analyze(request.problem, AnalysisOptionsFor(request, config));
+HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline,
+                              bool pretty) {
+  StatusOr<AnalysisResult> result = Analyze(request.problem, AnalysisOptionsFor(request, config, deadline));
   if (!result.ok()) return ProblemReply(result.status());
   if (request.plots) {
     PlotOptions plot_options;

@@ -2,6 +2,7 @@
 // sockets; server_main.cc only wires them to cpp-httplib routes.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <string_view>
 
@@ -25,26 +26,36 @@ struct BatchLimits {
   std::size_t max_bytes = 64u << 20;  // body of one batch (413 beyond); each line ≤ DecodeLimits
   int workers = 2;                    // analysis threads per batch or sweep, 1…64
   std::size_t window = 16;            // lines analysed ahead of the output (bounds memory)
+  // The time limit of one whole batch or sweep request (--batch-deadline-ms), from its first
+  // byte to its last: lines or points not finished by then are answered 504, each on its own.
+  std::chrono::milliseconds time_limit{300000};
 };
 
 // Everything a handler needs to know about limits; one per server, read-only while serving.
 struct ServiceConfig {
   DecodeLimits decode;       // body size, JSON depth, number text
-  AnalysisOptions analysis;  // degree, parameters, deadline (method comes from the request)
+  AnalysisOptions analysis;  // degree, parameters (method and deadline come from the request)
+  // The time limit of one request (--deadline-ms): its Deadline is this much after its first
+  // byte; a batch line's or sweep point's own analysis gets at most this much too.
+  std::chrono::milliseconds time_limit{10000};
   BatchLimits batch;         // POST /v1/batch, POST /v1/sweep
   Status Validate() const;
 };
 
-// POST /v1/g-lower. `pretty` indents the JSON.
+// POST /v1/g-lower: decode → Analyze → encode, all under `deadline` (the request's own, from
+// its first byte; 504 once it passes). `pretty` indents the JSON. The overload without a
+// deadline starts one of config.time_limit now (the CLI, tests).
+HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty = false);
 HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, bool pretty = false);
 
 // The same for an already decoded request (a batch line): Analyze → encode. 200 with the
 // response, or the problem of the Status (HttpStatusFor).
-HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig& config, bool pretty = false);
+HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline,
+                              bool pretty = false);
 
 // The analysis options of a request under the service's limits (method, at_g0, margins,
-// cross_check from the request; limits and deadline from the config).
-AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceConfig& config);
+// cross_check from the request; limits from the config) and its deadline.
+AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline);
 
 // GET /healthz.
 HttpReply HandleHealth();

@@ -10,13 +10,13 @@
 #include "server/ordered_runner.h"
 
 namespace dob {
-namespace {
 
-std::string AnswerPoint(const SweepRequest& sweep, const SweepValue& value, const ServiceConfig& config) {
+std::string AnswerSweepPoint(const SweepRequest& sweep, const SweepValue& value, const ServiceConfig& config,
+                             const Deadline& deadline) {
   try {
     StatusOr<GLowerRequest> request = DecodeSweepPoint(sweep, value, config.decode);
     if (!request.ok()) return EncodeSweepPointError(value, EncodeProblem(request.status()));
-    StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptionsFor(*request, config));
+    StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptionsFor(*request, config, deadline));
     if (!result.ok()) return EncodeSweepPointError(value, EncodeProblem(result.status()));
     return EncodeSweepPoint(value, *result);
   } catch (const std::exception& e) {
@@ -26,9 +26,11 @@ std::string AnswerPoint(const SweepRequest& sweep, const SweepValue& value, cons
   }
 }
 
-}  // namespace
-
 HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, bool pretty) {
+  return HandleSweep(body, config, Deadline::In(config.batch.time_limit), pretty);
+}
+
+HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
   const auto start = std::chrono::steady_clock::now();
   if (body.size() > config.decode.json.max_bytes) {
     return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
@@ -43,7 +45,9 @@ HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, bool p
   options.workers = config.batch.workers;
   options.window = config.batch.window;
   RunInOrder(
-      sweep->values.size(), options, [&](std::size_t i) { return AnswerPoint(*sweep, sweep->values[i], config); },
+      sweep->values.size(), options, [&](std::size_t i) {
+        return AnswerSweepPoint(*sweep, sweep->values[i], config, deadline.Within(config.time_limit));
+      },
       [&](std::size_t, std::string&& point) {
         points.push_back(std::move(point));
         return true;

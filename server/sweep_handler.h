@@ -14,12 +14,22 @@
 
 #include <string_view>
 
+#include "proto/sweep.h"
 #include "server/handlers.h"
 
 namespace dob {
 
 // 200 with {"path", "scale", "values_exact", "points", "elapsed_ms"}, or the problem.
-// `pretty` indents the JSON.
+// `deadline` is the whole sweep's (config.batch.time_limit from its first byte): a point not
+// done by then is a 504 error point; each point's own analysis gets at most config.time_limit.
+// `pretty` indents the JSON. Without a deadline, one of config.batch.time_limit starts now.
+HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty = false);
 HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, bool pretty = false);
+
+// One point of a decoded sweep (the server schedules points itself): decode the point → Analyze
+// → the encoded point (EncodeSweepPoint or EncodeSweepPointError), under `deadline`, the
+// point's own. Never throws.
+std::string AnswerSweepPoint(const SweepRequest& sweep, const SweepValue& value, const ServiceConfig& config,
+                             const Deadline& deadline);
 
 }  // namespace dob

@@ -7,7 +7,7 @@
 
 #include "core/loop.h"
 #include "polynomial/hurwitz.h"
-#include "solvers/deadline.h"
+#include "polynomial/deadline.h"
 #include "solvers/edge_stable_set.h"
 #include "solvers/kharitonov_stable_set.h"
 
@@ -25,7 +25,6 @@ const char* MethodName(Method method) {
 
 Status AnalysisOptions::Validate() const {
   DOB_RETURN_IF_ERROR(limits.Validate());
-  if (deadline.count() <= 0) return InvalidArgument("the deadline must be positive");
   if (at_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in at_g0", "/at_g0");
   for (std::size_t i = 0; i < at_g0.size(); ++i) {
     if (at_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", "/at_g0/" + std::to_string(i));
@@ -314,7 +313,7 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   const auto start = std::chrono::steady_clock::now();
   DOB_RETURN_IF_ERROR(options.Validate());
   DOB_RETURN_IF_ERROR(ValidateProblem(problem, options.limits));
-  const Deadline deadline = Deadline::In(options.deadline);
+  const Deadline& deadline = options.deadline;
   DobLoops loops = BuildLoopFamilies(problem);
   AnalysisResult r;
   r.require = problem.require;

@@ -15,6 +15,7 @@
 
 #include "core/family.h"
 #include "core/model.h"
+#include "polynomial/deadline.h"
 #include "solvers/margin.h"
 #include "solvers/min_g0.h"
 #include "solvers/stable_set.h"
@@ -33,7 +34,9 @@ const char* MethodName(Method method);  // "auto", "kharitonov", "edge", "numeri
 struct AnalysisOptions {
   Method method = Method::kAuto;
   ProblemLimits limits;
-  std::chrono::milliseconds deadline{10000};  // wall-clock budget of one analysis
+  // When the analysis must stop (polynomial/deadline.h): the request's own deadline, checked
+  // between steps. Never() by default; the service sets it from its time limit.
+  Deadline deadline = Deadline::Never();
   // Bandwidths to check individually (> 0): each gets a verdict per loop and, where a loop is
   // not robustly stable, a destabilising member (AnalysisResult::at_g0). At most 100.
   std::vector<Rational> at_g0;

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "polynomial/real_roots.h"
-#include "solvers/deadline.h"
+#include "polynomial/deadline.h"
 #include "solvers/edge_stable_set.h"
 #include "solvers/g0_sweep.h"
 #include "solvers/kharitonov_stable_set.h"
@@ -21,7 +21,6 @@ std::string FamilyProblem::CoefficientPointer(int k) const { return "/coefficien
 
 Status FamilyOptions::Validate() const {
   DOB_RETURN_IF_ERROR(limits.Validate());
-  if (deadline.count() <= 0) return InvalidArgument("the deadline must be positive");
   if (search.max_evaluations < 0) return InvalidArgument("the search budget must not be negative");
   return Status::Ok();
 }
@@ -501,8 +500,7 @@ using Clock = std::chrono::steady_clock;
 // of the deadline, and the deadline is checked after it: a run the deadline cut short has not
 // earned "no counterexample found".
 StatusOr<FamilySearch> RunSearch(const PolynomialFamily& f, const std::optional<FreeParameter>& free,
-                                 const std::vector<Rational>& values, const WorstCaseOptions& base, Clock::time_point until,
-                                 const Deadline& deadline, std::optional<Witness>& witness) {
+                                 const std::vector<Rational>& values, const WorstCaseOptions& base, const Deadline& deadline, std::optional<Witness>& witness) {
   FamilySearch out;
   out.seed = base.seed;
   const std::vector<Rational> at = free ? values : std::vector<Rational>{Rational(0)};
@@ -510,7 +508,7 @@ StatusOr<FamilySearch> RunSearch(const PolynomialFamily& f, const std::optional<
     const Rational& g = at[i];
     DOB_RETURN_IF_ERROR(deadline.Check("the worst-case search"));
     WorstCaseOptions o = base;
-    o.deadline_ms = std::max(std::chrono::duration<double, std::milli>(until - Clock::now()).count(), 1e-3);
+    o.deadline_ms = deadline.at() == Clock::time_point::max() ? 0 : deadline.SecondsLeft() * 1000;
     DOB_ASSIGN_OR_RETURN(WorstCaseResult r, SearchDestabilisingMember(f, g, o));
     DOB_RETURN_IF_ERROR(deadline.Check("the worst-case search"));
     out.evaluations += r.evaluations;
@@ -610,8 +608,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
                            "member of the family; drop \"free\" or fix its value",
                            "/margin");
   }
-  const Clock::time_point until = Clock::now() + options.deadline;
-  const Deadline deadline = Deadline::In(options.deadline);
+  const Deadline& deadline = options.deadline;
 
   FamilyResult result;
   result.has_free = problem.free.has_value();
@@ -636,7 +633,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
         result.structure == FamilyStructure::kMultilinear ? kMultilinearReason : kPolynomialReason;
     result.method = FamilyMethod::kNumeric;
     std::optional<Witness> w;
-    DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, until, deadline, w));
+    DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, deadline, w));
     if (w) {
       CompleteWitnessPoint(problem, *w);
       result.robustly_stable = false;
@@ -686,7 +683,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
     // A cross-check only: the exact answer stands; a verified member inside what it calls
     // stable would be a fault in one of the two paths.
     std::optional<Witness> w;
-    DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, until, deadline, w));
+    DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, deadline, w));
     result.notes.push_back(std::string("the numeric worst-case search ran as a cross-check; the verdict is the exact ") +
                            FamilyMethodName(result.method) + " one");
     const bool contradicts =

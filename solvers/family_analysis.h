@@ -55,6 +55,7 @@
 
 #include "core/family.h"
 #include "core/model.h"
+#include "polynomial/deadline.h"
 #include "solvers/margin.h"
 #include "solvers/stable_set.h"
 #include "solvers/witness.h"
@@ -102,7 +103,8 @@ struct FamilyOptions {
   // the box parameters (constants and interval coefficients included); max_edge_parameters the
   // uncertain parameters of an affine family (m·2^(m−1) edges).
   ProblemLimits limits;
-  std::chrono::milliseconds deadline{10000};
+  // When the analysis must stop (polynomial/deadline.h); Never() by default.
+  Deadline deadline = Deadline::Never();
   FamilyRequestMethod method = FamilyRequestMethod::kAuto;
   bool margin = false;  // report the robustness margin ρ (no free parameter allowed)
   // Seed and budget of each worst-case search run; its deadline is set from `deadline`.

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "polynomial/real_roots.h"
-#include "solvers/deadline.h"
+#include "polynomial/deadline.h"
 #include "solvers/stable_set.h"
 
 namespace dob {

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "core/family.h"
-#include "solvers/deadline.h"
+#include "polynomial/deadline.h"
 #include "solvers/stable_set.h"
 
 namespace dob {

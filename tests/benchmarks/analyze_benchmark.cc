@@ -210,7 +210,7 @@ void BM_EdgeScaling(benchmark::State& state) {
   p.dob.order = 2;
   dob::AnalysisOptions options;
   options.limits.max_edge_parameters = 10;
-  options.deadline = std::chrono::milliseconds(600000);
+  options.deadline = dob::Deadline::Never();
   int edges = 0;
   for (auto _ : state) {
     dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(p, options);

@@ -44,7 +44,7 @@ inline ServiceConfig SmallServiceConfig() {
   c.analysis.limits.max_parameters = 4;
   c.analysis.limits.max_dob_order = 3;
   c.analysis.limits.max_edge_parameters = 4;
-  c.analysis.deadline = std::chrono::milliseconds(200);
+  c.time_limit = std::chrono::milliseconds(200);
   return c;
 }
 

@@ -128,7 +128,7 @@ TEST(HandleBatch, WorkerCountDoesNotChangeTheOutput) {
 // lines after it are answered.
 TEST(HandleBatch, DeadlineIsPerLine) {
   ServiceConfig config;
-  config.analysis.deadline = std::chrono::milliseconds(1);  // the affine case needs tens of ms
+  config.time_limit = std::chrono::milliseconds(1);  // the affine case needs tens of ms
   std::vector<Json> lines = OutputLines(Batch(WithId(AffineLine(), "slow") + "\n{]\n" + WithId(AffineLine(), "again") + "\n", config));
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0]["id"], "slow");
@@ -279,7 +279,7 @@ TEST(HandleSweep, Grids) {
 // point and the sweep itself answers 200.
 TEST(HandleSweep, DeadlineIsPerPoint) {
   ServiceConfig config;
-  config.analysis.deadline = std::chrono::milliseconds(1);
+  config.time_limit = std::chrono::milliseconds(1);
   HttpReply reply =
       HandleSweep(SweepBody(Json{{"path", "/controller/pid/kp"}, {"values", {10, 20}}}, testing::ReadExample("paper-affine.json")).dump(),
                   config);

@@ -136,7 +136,7 @@ TEST(HandleFamilyTest, WorstCaseSearchKeepsTheDeadline) {
   Json full = Ok(body);
   EXPECT_EQ(full["robustly_stable"], nullptr) << full.dump();
   ServiceConfig quick;
-  quick.analysis.deadline = std::chrono::milliseconds(1);
+  quick.time_limit = std::chrono::milliseconds(1);
   ExpectProblem(body, 504, "", quick);
 }
 

@@ -311,7 +311,7 @@ TEST(HandlersTest, ServiceConfigValidate) {
   c.decode.json.max_bytes = 10;
   EXPECT_FALSE(c.Validate().ok());
   c = ServiceConfig{};
-  c.analysis.deadline = std::chrono::milliseconds(0);
+  c.time_limit = std::chrono::milliseconds(0);
   EXPECT_FALSE(c.Validate().ok());
 }
 
@@ -325,7 +325,7 @@ TEST(ConfigFlagsTest, ConsumesLimitFlags) {
   EXPECT_EQ(config.analysis.limits.max_degree, 12);
   EXPECT_EQ(config.analysis.limits.max_parameters, 3);
   EXPECT_EQ(config.decode.json.max_bytes, 4096u);
-  EXPECT_EQ(config.analysis.deadline, std::chrono::milliseconds(250));
+  EXPECT_EQ(config.time_limit, std::chrono::milliseconds(250));
 }
 
 // A bad flag value is InvalidArgument naming the flag.

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <memory>
+
 #include "polynomial/real_roots.h"
 #include "tests/core/test_problems.h"
 #include "tests/solvers/reference.h"
@@ -207,10 +210,24 @@ TEST(AnalyzeStatusTest, AffineUsesEdgeWithinItsLimit) {
   EXPECT_EQ(limited.status().code(), StatusCode::kLimitExceeded);
 }
 
-TEST(AnalyzeStatusTest, ZeroDeadlineIsInvalid) {
+// A deadline already passed is not invalid input: the analysis stops at its first check.
+TEST(AnalyzeStatusTest, PassedDeadlineIsDeadlineExceeded) {
   AnalysisOptions options;
-  options.deadline = std::chrono::milliseconds(0);
-  EXPECT_EQ(Analyze(testing::PaperProblem(), options).status().code(), StatusCode::kInvalidArgument);
+  options.deadline = Deadline::In(std::chrono::milliseconds(0));
+  EXPECT_EQ(Analyze(testing::PaperProblem(), options).status().code(), StatusCode::kDeadlineExceeded);
+}
+
+// A cancelled deadline (the client went away) stops the analysis like a passed one.
+TEST(AnalyzeStatusTest, CancelledDeadlineStopsTheAnalysis) {
+  auto cancelled = std::make_shared<std::atomic<bool>>(true);
+  AnalysisOptions options;
+  options.deadline = Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled);
+  StatusOr<AnalysisResult> r = Analyze(testing::PaperProblem(), options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(r.status().message().find("client went away"), std::string::npos) << r.status().message();
+  cancelled->store(false);
+  EXPECT_TRUE(Analyze(testing::PaperProblem(), options).ok());
 }
 
 // A degree-37 family (12 parameters) needs Hurwitz determinants of order 36: far more than 1 ms
@@ -226,7 +243,7 @@ TEST(AnalyzeStatusTest, DeadlineExceededIsAStatus) {
   p.nominal = {Polynomial({1}), d};
   p.controller = Controller::Pid(1, 0, 0);
   AnalysisOptions options;
-  options.deadline = std::chrono::milliseconds(1);
+  options.deadline = Deadline::In(std::chrono::milliseconds(1));
   StatusOr<AnalysisResult> r = Analyze(p, options);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);

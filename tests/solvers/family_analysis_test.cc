@@ -349,7 +349,7 @@ TEST(FamilySearchTest, DeadlineIsAStatusNotAnAnswer) {
   FamilyOptions options;
   // 1 ms: the search is cut short whatever the machine's speed (50 ms became enough to finish
   // it once the Hurwitz tests ran in machine words).
-  options.deadline = std::chrono::milliseconds(1);
+  options.deadline = Deadline::In(std::chrono::milliseconds(1));
   options.search.max_evaluations = 100000000;
   Status s = AnalyzeError(Problem(BarmishMultilinear("(-1/10)"), kUnitSquare), options);
   EXPECT_EQ(s.code(), StatusCode::kDeadlineExceeded) << s.message();
@@ -1058,9 +1058,9 @@ TEST(AnalyzeFamilyErrorTest, EachWithItsPointer) {
   EXPECT_EQ(edges.code(), StatusCode::kLimitExceeded);
   EXPECT_EQ(edges.field(), "/parameters");
 
-  FamilyOptions bad;
-  bad.deadline = std::chrono::milliseconds(0);
-  EXPECT_EQ(AnalyzeError(Problem({"1", "1"}), bad).code(), StatusCode::kInvalidArgument);
+  FamilyOptions passed;  // a deadline already passed is not invalid input
+  passed.deadline = Deadline::In(std::chrono::milliseconds(0));
+  EXPECT_EQ(AnalyzeError(Problem({"1", "1"}), passed).code(), StatusCode::kDeadlineExceeded);
 }
 
 }  // namespace
