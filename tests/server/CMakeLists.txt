@@ -33,3 +33,9 @@ dob_add_test(server_ops_http_test SOURCES ops_http_test.cc segments_http_test.cc
 add_test(NAME server_batch_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.sh $<TARGET_FILE:dob-analyze> ${PROJECT_SOURCE_DIR})
 set_tests_properties(server_batch_cli_test PROPERTIES TIMEOUT 120)
+
+# docs/reverse-proxy.md's nginx recipe, run as the doc writes it: a private nginx on loopback
+# terminates TLS (throwaway certificate) in front of dob-server (nginx-light, openssl, curl).
+add_test(NAME server_reverse_proxy_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reverse_proxy_test.sh $<TARGET_FILE:dob-server> ${PROJECT_SOURCE_DIR})
+set_tests_properties(server_reverse_proxy_test PROPERTIES TIMEOUT 60)
