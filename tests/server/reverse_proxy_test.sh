@@ -7,8 +7,8 @@
 # temporary paths, loopback only, never port 80/443 or a system nginx) serves it. Then over HTTPS:
 # /healthz (HTTP/2 and 1.1), /v1/g-lower (also as a chunked upload), a 3-line /v1/batch in order,
 # upstream keep-alive, the batch streamed line by line, body limits (413 problem), X-Request-Id
-# both ways and in nginx's log, /metrics allowed from 127.0.0.1 and refused from 127.0.0.2, the http:// redirect, and a
-# 502 problem once dob-server is gone. A broken block (nginx -t), a leftover placeholder or an
+# both ways and in nginx's log, /metrics allowed from 127.0.0.1 and refused from 127.0.0.2, the
+# http:// redirect, and a 502 problem once dob-server is gone. A broken block (nginx -t), a leftover placeholder or an
 # nginx that does not start fails the test. About 5 s.
 # Usage: reverse_proxy_test.sh PATH/TO/dob-server REPO_ROOT
 set -u
