@@ -333,14 +333,30 @@ std::string EncodeProblem(const Status& status, int http_status, int indent) {
     case StatusCode::kDeadlineExceeded: title = "Deadline exceeded"; break;
     case StatusCode::kInternal: title = "Internal error"; break;
   }
-  // Transport-level answers keep their HTTP meaning in the title.
-  if (http_status == 404) title = "Not found";
-  if (http_status == 405) title = "Method not allowed";
-  if (http_status == 413) title = "Payload too large";
-  // ... and in the type where no Status code says it: the transport refused, not the analysis.
-  if (http_status == 411) title = "Length required", slug = "length-required";
-  if (http_status == 415) title = "Unsupported media type", slug = "unsupported-media-type";
-  if (http_status == 503) title = "Service unavailable", slug = "unavailable";
+  // Transport-level answers keep their HTTP meaning in the title and the type: the transport
+  // refused the request, no analysis did.
+  struct TransportKind {
+    int status;
+    const char* slug;
+    const char* title;
+  };
+  static constexpr TransportKind kTransport[] = {
+      {400, nullptr, nullptr},  // a 400 keeps the Status's type (invalid-argument, ...)
+      {404, "not-found", "Not found"},
+      {405, "method-not-allowed", "Method not allowed"},
+      {408, "request-timeout", "Request timeout"},
+      {411, "length-required", "Length required"},
+      {413, "payload-too-large", "Payload too large"},
+      {415, "unsupported-media-type", "Unsupported media type"},
+      {417, "expectation-failed", "Expectation failed"},
+      {421, "misdirected-request", "Misdirected request"},
+      {431, "header-fields-too-large", "Request header fields too large"},
+      {503, "unavailable", "Service unavailable"},
+      {505, "http-version-not-supported", "HTTP version not supported"},
+  };
+  for (const TransportKind& k : kTransport) {
+    if (k.status == http_status && k.slug) slug = k.slug, title = k.title;
+  }
   json out{{"type", "urn:dob-robust:problem:" + slug},
            {"title", title},
            {"status", http_status},

@@ -31,8 +31,11 @@ int HttpStatusFor(const Status& status);
 
 // RFC 9457 problem details: {"type", "title", "status", "detail", "pointer"} (pointer only when
 // a field is known), media type application/problem+json. The type is
-// urn:dob-robust:problem:<code> from the Status, except for the transport's own refusals 411
-// (length-required), 415 (unsupported-media-type) and 503 (unavailable).
+// urn:dob-robust:problem:<code> from the Status, except for the transport's own refusals, whose
+// type names their kind: 404 not-found, 405 method-not-allowed, 408 request-timeout, 411
+// length-required, 413 payload-too-large, 415 unsupported-media-type, 417 expectation-failed,
+// 421 misdirected-request, 431 header-fields-too-large, 503 unavailable, 505
+// http-version-not-supported.
 std::string EncodeProblem(const Status& status, int http_status, int indent = -1);
 inline std::string EncodeProblem(const Status& status) { return EncodeProblem(status, HttpStatusFor(status)); }
 

@@ -1,11 +1,14 @@
-# dob::server — transport only: handlers, HTTP routes (cpp-httplib, private), the two binaries.
+# dob::server — transport only: handlers, the HTTP server (Boost.Beast/Asio, private to
+# http_server.cc and detail/request_parser.cc), the two binaries.
 add_library(dob_server handlers.cc family_handler.cc config_flags.cc http_server.cc
             static_handler.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc
             ${CMAKE_CURRENT_BINARY_DIR}/embedded_openapi.cc)
 add_library(dob::server ALIAS dob_server)
-target_link_libraries(dob_server PUBLIC dob::proto PRIVATE PkgConfig::HTTPLIB Threads::Threads)
-# POST /v1/batch, POST /v1/sweep (ordered worker pool) and operations (admission, metrics, CORS).
-target_sources(dob_server PRIVATE batch_handler.cc sweep_handler.cc ordered_runner.cc operations.cc http_ops.cc)
+target_link_libraries(dob_server PUBLIC dob::proto PRIVATE Boost::headers Threads::Threads)
+# POST /v1/batch, POST /v1/sweep (ordered worker pool), operations (limits, metrics, CORS), the
+# door (routes and the checks before a body is read) and the request parser.
+target_sources(dob_server PRIVATE batch_handler.cc sweep_handler.cc ordered_runner.cc operations.cc http_routes.cc
+                                  detail/request_parser.cc)
 
 # GET / and GET /openapi.json serve files compiled in at build time (dashboard/embed.cmake turns
 # each into a byte array; the dashboard gets the paper examples inlined): no run-time file reads.
@@ -15,7 +18,8 @@ list(TRANSFORM DOB_EXAMPLES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE DOB_E
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc
   COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/dashboard/index.html
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc -DFUNCTION=DashboardHtml
-          -DINLINE=examples/paper-interval.json|examples/paper-affine.json -DBASE=${PROJECT_SOURCE_DIR} -P ${DOB_EMBED}
+          -DINLINE=examples/paper-interval.json|examples/paper-affine.json -DBASE=${PROJECT_SOURCE_DIR} -DCSP=ON
+          -P ${DOB_EMBED}
   DEPENDS ${DOB_EMBED} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/index.html ${DOB_EXAMPLE_FILES}
   COMMENT "Embedding server/dashboard/index.html" VERBATIM)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_openapi.cc

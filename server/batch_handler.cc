@@ -7,19 +7,16 @@
 #include "server/ordered_runner.h"
 
 namespace dob {
-namespace {
 
 // EncodeBatchResult/EncodeBatchError write {"id":…,"line":N, then "result" or "error". An id
 // is a JSON number or an escaped string, so the first ,"line": is the member itself.
-bool IsErrorLine(std::string_view line) {
+bool IsBatchErrorLine(std::string_view line) {
   std::size_t pos = line.find(",\"line\":");
   if (pos == std::string_view::npos) return false;
   pos += 8;
   while (pos < line.size() && line[pos] >= '0' && line[pos] <= '9') ++pos;
   return line.substr(pos, 9) == ",\"error\":";
 }
-
-}  // namespace
 
 std::optional<HttpReply> PrepareBatch(std::string_view body, std::optional<std::string_view> content_type,
                                       const ServiceConfig& config, std::vector<BatchLine>& lines) {
@@ -75,7 +72,7 @@ BatchStats RunBatch(const std::vector<BatchLine>& lines, const ServiceConfig& co
   OrderedRunStats run = RunInOrder(
       lines.size(), options, [&](std::size_t i) { return AnswerBatchLine(lines[i], config, batch.Within(config.time_limit)); },
       [&](std::size_t, std::string&& line) {
-        ++(IsErrorLine(line) ? stats.errors : stats.results);
+        ++(IsBatchErrorLine(line) ? stats.errors : stats.results);
         return emit(line);
       });
   stats.skipped = run.skipped;

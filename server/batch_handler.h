@@ -41,6 +41,9 @@ struct BatchStats {
 std::optional<HttpReply> PrepareBatch(std::string_view body, std::optional<std::string_view> content_type,
                                       const ServiceConfig& config, std::vector<BatchLine>& lines);
 
+// True when an output line of AnswerBatchLine is an "error" line (else a "result" one).
+bool IsBatchErrorLine(std::string_view line);
+
 // The output line (without "\n") for one input line: decode → Analyze → encode, as
 // POST /v1/g-lower, under `deadline` (the line's own). Never throws.
 std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config, const Deadline& deadline);

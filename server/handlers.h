@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "proto/request.h"
 #include "proto/response.h"
@@ -13,9 +15,14 @@
 namespace dob {
 
 struct HttpReply {
+  HttpReply(int status_code = 200, std::string type = {}, std::string text = {})
+      : status(status_code), content_type(std::move(type)), body(std::move(text)) {}
   int status = 200;
-  std::string content_type;
+  std::string content_type;  // "" for a reply without a body (204, 304)
   std::string body;
+  // Header fields the route adds (Allow, Retry-After, ETag, ...); the transport adds its own
+  // (Content-Length, Connection, X-Request-Id, CORS).
+  std::vector<std::pair<std::string, std::string>> headers;
 };
 
 // POST /v1/batch, POST /v1/sweep and dob-analyze --batch (server/batch_handler.h): how much one

@@ -1,15 +1,25 @@
-// The HTTP transport: routes of the v1 API on cpp-httplib, behind a small interface so that
-// neither httplib nor any other transport header leaks into code that includes this one.
+// The HTTP transport of dob-server: an event-driven HTTP/1.1 server on Boost.Beast / Asio behind
+// a small interface, so that no Asio or Beast header leaks into code that includes this one.
 //
-// Routes: POST /v1/g-lower, POST /v1/family, POST /v1/batch (NDJSON, streamed), POST /v1/sweep,
-// GET /healthz, GET /readyz, GET /metrics, OPTIONS (CORS preflight). Every error — unknown route
-// (404), wrong method (405), oversized body (413), overload (503), a handler exception (500) — is
-// an RFC 9457 problem. TCP_NODELAY is on (without it each small response waits ~40 ms for
-// delayed ACKs); the worker pool has `threads` threads and admits at most
-// operations.max_inflight connections (server/operations.h); read/write timeouts bound a slow
-// client. Every answer carries X-Request-Id and is counted in /metrics.
+// Threads: `operations.io_threads` I/O threads (default 1; the thread calling Serve() is one of
+// them) own every connection — accepting, reading, parsing, the checks at the door
+// (server/http_routes.h), timeouts, writing — and answer the probes (/healthz, /readyz,
+// /metrics, GET /, /openapi.json) themselves. Analyses run on a pool of `threads` workers. A
+// connection costs no thread while it is idle, reading or writing; an analysis costs a worker
+// only while it runs. So with 1,000 idle or slow connections open the process still has only
+// its workers, its I/O threads and the caller's own.
+//
+// Per request (README "Operations"): one Deadline from its first byte (polynomial/deadline.h),
+// --deadline-ms for g-lower and family, --batch-deadline-ms for batch and sweep; it is
+// cancelled when the client goes away, so the analysis stops at its next check. Keep-alive and
+// pipelining: requests on a connection are answered one at a time, in order. Each answer is one
+// gathered write (head and body together). Limits: header bytes and fields (431), per-phase
+// timeouts (408 for header and body, close for idle and write), per-route body limits checked
+// against Content-Length before the body is read (413), a shared body budget and the analyses in
+// flight (503 with Retry-After), open connections (503 at once, then close).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -20,21 +30,23 @@ namespace dob {
 
 struct HttpServerOptions {
   ServiceConfig service;
-  // Worker threads. cpp-httplib gives each keep-alive connection a worker until it closes, so
-  // this bounds the connections served at once; the CPU cores bound the throughput.
-  int threads = 8;
-  int io_timeout_seconds = 10;  // read and write timeout per connection
-  bool access_log = true;     // one JSON line per request on stderr
-  OperationsConfig operations;  // admission limit, CORS origins (server/operations.h)
+  // Analysis worker threads, 1…256 (--threads). They bound the analyses running at once; the
+  // CPU cores bound the throughput.
+  int threads = 4;
+  bool access_log = true;       // one JSON line per request on stderr
+  OperationsConfig operations;  // limits, timeouts, CORS, allowed hosts (server/operations.h)
 };
 
 // What the server is doing now (the gauges of GET /metrics).
 struct HttpServerStats {
-  int inflight_requests = 0;     // requests being read, analysed or written
-  int admitted_connections = 0;  // connections queued for a worker or being served
-  int queued_connections = 0;    // of those, waiting for a worker
-  long rejected_connections = 0; // connections refused (503) since start
-  bool ready = true;             // false once BeginShutdown() or Stop() was called
+  int inflight_requests = 0;          // requests from their first byte to their last
+  std::array<int, 4> connections{};   // by ConnectionState (idle, reading, processing, writing)
+  int analyses_queued = 0;
+  int analyses_running = 0;
+  std::array<long long, 3> rejected{};  // by RejectReason
+  long long body_bytes_reserved = 0;
+  bool ready = true;                  // false once BeginShutdown() or Stop() was called
+  int open_connections() const { return connections[0] + connections[1] + connections[2] + connections[3]; }
 };
 
 class HttpServer final {
@@ -44,14 +56,16 @@ class HttpServer final {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Binds host:port; port 0 picks a free port. Returns the bound port.
+  // Binds host:port and starts listening; port 0 picks a free port. Returns the bound port.
+  // InvalidArgument for a bad --allowed-hosts or an address that cannot be bound.
   StatusOr<int> Bind(const std::string& host, int port);
   // Serves until Stop(); returns false if the listener failed.
   bool Serve();
   // From now on GET /readyz answers 503; everything else is still served. Safe from any thread.
   void BeginShutdown();
-  // BeginShutdown(), then stops accepting; in-flight requests finish (a running batch runs to its
-  // end unless its client leaves) and Serve() returns after them. Safe from another thread.
+  // BeginShutdown(), then stops accepting and closes idle connections; requests already begun
+  // (reading, queued, running, writing; a batch to its end unless its client leaves) finish,
+  // and Serve() returns after them. Safe from any thread.
   void Stop();
   HttpServerStats Stats() const;  // safe from any thread
   bool WaitUntilRunning(int timeout_ms) const;

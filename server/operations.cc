@@ -1,6 +1,13 @@
 #include "server/operations.h"
 
+#include <dirent.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sstream>
 #include <cctype>
 #include <charconv>
 #include <chrono>
@@ -11,20 +18,10 @@
 #include <thread>
 
 #include "proto/response.h"
+#include "server/version.h"
 
 namespace dob {
 namespace {
-
-Status ParseInt(const std::string& text, long min, long max, const std::string& source, int& out) {
-  char* end = nullptr;
-  long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < min || v > max) {
-    return InvalidArgument(source + " must be an integer from " + std::to_string(min) + " to " + std::to_string(max) +
-                           ", got \"" + text + "\"");
-  }
-  out = static_cast<int>(v);
-  return Status::Ok();
-}
 
 // Adds the origins of a comma list; each "*" or http(s)://host[:port] without a path.
 Status AddOrigins(const std::string& list, const std::string& source, std::vector<std::string>& origins) {
@@ -72,53 +69,101 @@ std::string LabelValue(std::string_view v) {
   return out;
 }
 
+
+// The integer flags: name (without "--"), its environment variable, range and field.
+struct IntFlag {
+  const char* name;
+  const char* env;
+  long long min, max;
+  int OperationsConfig::*field;
+  long long OperationsConfig::*wide_field;
+};
+constexpr IntFlag kIntFlags[] = {
+    {"max-inflight", "DOB_MAX_INFLIGHT", 1, 100000, &OperationsConfig::max_inflight, nullptr},
+    {"shutdown-delay-ms", "DOB_SHUTDOWN_DELAY_MS", 0, 600000, &OperationsConfig::shutdown_delay_ms, nullptr},
+    {"keep-alive-requests", "DOB_KEEP_ALIVE_REQUESTS", 1, 1000000, &OperationsConfig::keep_alive_requests, nullptr},
+    {"max-connections", "DOB_MAX_CONNECTIONS", 1, 1000000, &OperationsConfig::max_connections, nullptr},
+    {"io-threads", "DOB_IO_THREADS", 1, 64, &OperationsConfig::io_threads, nullptr},
+    {"header-timeout-ms", "DOB_HEADER_TIMEOUT_MS", 1, 3600000, &OperationsConfig::header_timeout_ms, nullptr},
+    {"idle-timeout-ms", "DOB_IDLE_TIMEOUT_MS", 1, 3600000, &OperationsConfig::idle_timeout_ms, nullptr},
+    {"body-timeout-ms", "DOB_BODY_TIMEOUT_MS", 1, 3600000, &OperationsConfig::body_timeout_ms, nullptr},
+    {"body-min-rate", "DOB_BODY_MIN_RATE", 1, 1LL << 30, &OperationsConfig::body_min_rate, nullptr},
+    {"write-timeout-ms", "DOB_WRITE_TIMEOUT_MS", 1, 3600000, &OperationsConfig::write_timeout_ms, nullptr},
+    {"max-header-bytes", "DOB_MAX_HEADER_BYTES", 256, 1 << 20, &OperationsConfig::max_header_bytes, nullptr},
+    {"max-header-fields", "DOB_MAX_HEADER_FIELDS", 4, 10000, &OperationsConfig::max_header_fields, nullptr},
+    {"body-budget-bytes", "DOB_BODY_BUDGET_BYTES", 1024, 1LL << 40, nullptr, &OperationsConfig::body_budget_bytes},
+};
+
+Status ParseWide(const std::string& text, long long min, long long max, const std::string& source, long long& out) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < min || v > max) {
+    return InvalidArgument(source + " must be an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                           ", got \"" + text + "\"");
+  }
+  out = v;
+  return Status::Ok();
+}
+
+Status ApplyIntFlag(const IntFlag& f, const std::string& text, const std::string& source, OperationsConfig& config) {
+  long long v = 0;
+  DOB_RETURN_IF_ERROR(ParseWide(text, f.min, f.max, source, v));
+  if (f.field) config.*f.field = static_cast<int>(v);
+  if (f.wide_field) config.*f.wide_field = v;
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status OperationsConfig::Validate() const {
-  if (max_inflight < 1 || max_inflight > 100000) return InvalidArgument("--max-inflight must be from 1 to 100000");
-  if (retry_after_seconds < 0) return InvalidArgument("Retry-After must not be negative");
-  if (shutdown_delay_ms < 0 || shutdown_delay_ms > 600000) return InvalidArgument("--shutdown-delay-ms must be from 0 to 600000");
-  if (keep_alive_requests < 1 || keep_alive_requests > 1000000) {
-    return InvalidArgument("--keep-alive-requests must be from 1 to 1000000");
+  for (const IntFlag& f : kIntFlags) {
+    const long long v = f.field ? this->*f.field : this->*f.wide_field;
+    if (v < f.min || v > f.max) {
+      return InvalidArgument(std::string("--") + f.name + " must be from " + std::to_string(f.min) + " to " +
+                             std::to_string(f.max));
+    }
   }
+  if (retry_after_seconds < 0) return InvalidArgument("Retry-After must not be negative");
   return Status::Ok();
 }
 
 Status ApplyOperationsFlags(std::vector<std::string>& args, OperationsConfig& config) {
-  if (const char* v = std::getenv("DOB_MAX_INFLIGHT")) DOB_RETURN_IF_ERROR(ParseInt(v, 1, 100000, "DOB_MAX_INFLIGHT", config.max_inflight));
-  if (const char* v = std::getenv("DOB_SHUTDOWN_DELAY_MS")) {
-    DOB_RETURN_IF_ERROR(ParseInt(v, 0, 600000, "DOB_SHUTDOWN_DELAY_MS", config.shutdown_delay_ms));
+  for (const IntFlag& f : kIntFlags) {
+    if (const char* v = std::getenv(f.env)) DOB_RETURN_IF_ERROR(ApplyIntFlag(f, v, f.env, config));
   }
-  if (const char* v = std::getenv("DOB_KEEP_ALIVE_REQUESTS")) {
-    DOB_RETURN_IF_ERROR(ParseInt(v, 1, 1000000, "DOB_KEEP_ALIVE_REQUESTS", config.keep_alive_requests));
-  }
+  if (const char* v = std::getenv("DOB_ALLOWED_HOSTS")) config.allowed_hosts = v;
   std::vector<std::string> env_origins;
   if (const char* v = std::getenv("DOB_CORS_ORIGINS")) DOB_RETURN_IF_ERROR(AddOrigins(v, "DOB_CORS_ORIGINS", env_origins));
   std::vector<std::string> flag_origins;
   bool origins_by_flag = false;
 
   struct Flag {
-    const char* name;
+    std::string name;
     std::function<Status(const std::string&)> apply;
   };
-  const std::vector<Flag> flags = {
-      {"--max-inflight", [&](const std::string& v) { return ParseInt(v, 1, 100000, "--max-inflight", config.max_inflight); }},
-      {"--shutdown-delay-ms",
-       [&](const std::string& v) { return ParseInt(v, 0, 600000, "--shutdown-delay-ms", config.shutdown_delay_ms); }},
-      {"--keep-alive-requests",
-       [&](const std::string& v) { return ParseInt(v, 1, 1000000, "--keep-alive-requests", config.keep_alive_requests); }},
+  std::vector<Flag> flags = {
       {"--cors-origin",
        [&](const std::string& v) {
          origins_by_flag = true;
          return AddOrigins(v, "--cors-origin", flag_origins);
        }},
+      {"--allowed-hosts",
+       [&](const std::string& v) {
+         config.allowed_hosts = v;
+         return Status::Ok();
+       }},
   };
+  for (const IntFlag& f : kIntFlags) {
+    const std::string name = std::string("--") + f.name;
+    flags.push_back({name, [&config, &f, name](const std::string& v) { return ApplyIntFlag(f, v, name, config); }});
+  }
   std::vector<std::string> rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     bool consumed = false;
     for (const Flag& f : flags) {
-      const std::string name = f.name;
+      const std::string& name = f.name;
       if (a == name) {
         if (i + 1 >= args.size()) return InvalidArgument(name + " needs a value");
         DOB_RETURN_IF_ERROR(f.apply(args[++i]));
@@ -137,11 +182,23 @@ Status ApplyOperationsFlags(std::vector<std::string>& args, OperationsConfig& co
 }
 
 std::string OperationsFlagsHelp() {
-  return "  --max-inflight N      connections admitted at once, queued or served (default 64; beyond: 503 + Retry-After)\n"
+  return "  --max-inflight N      analyses queued or running at once (default 64; beyond: 503 + Retry-After)\n"
+         "  --max-connections N   open connections (default 10000; beyond: 503 + Retry-After, then close)\n"
+         "  --io-threads N        threads owning the connections (default 1)\n"
+         "  --allowed-hosts LIST  Host header values answered (comma list, \"*\" for any; default: the bound\n"
+         "                        address and localhost, any host when bound to 0.0.0.0 or ::)\n"
          "  --cors-origin O       allow browser calls from origin O (repeatable or a comma list; \"*\" for any; default none)\n"
-         "  --shutdown-delay-ms N on SIGTERM, answer /readyz 503 this long before closing the listener (default 0)\n"
+         "  --header-timeout-ms N a request's header must arrive within N ms of its first byte (default 10000; 408)\n"
+         "  --body-timeout-ms N   its body within N ms plus 1 s per --body-min-rate bytes (default 10000; 408)\n"
+         "  --body-min-rate N     bytes per second of that rate floor (default 16384)\n"
+         "  --idle-timeout-ms N   close a kept connection idle this long (default 5000)\n"
+         "  --write-timeout-ms N  close a connection whose answer makes no progress this long (default 10000)\n"
+         "  --max-header-bytes N  request line and header fields (default 16384; 431)\n"
+         "  --max-header-fields N header fields (default 100; 431)\n"
+         "  --body-budget-bytes N request bodies held at once across connections (default 268435456; 503)\n"
          "  --keep-alive-requests N  requests per keep-alive connection before it is closed (default 1000)\n"
-         "  Also DOB_MAX_INFLIGHT, DOB_CORS_ORIGINS, DOB_SHUTDOWN_DELAY_MS, DOB_KEEP_ALIVE_REQUESTS.\n";
+         "  --shutdown-delay-ms N on SIGTERM, answer /readyz 503 this long before closing the listener (default 0)\n"
+         "  Each also reads DOB_<NAME> from the environment (DOB_MAX_INFLIGHT, DOB_ALLOWED_HOSTS, DOB_CORS_ORIGINS, ...).\n";
 }
 
 std::string SanitizeRequestId(std::string_view header) {
@@ -232,16 +289,33 @@ std::string ServiceMetrics::RenderPrometheus(const ServiceGauges& g) const {
     out += "dob_request_duration_seconds_sum{" + label + "} " + FormatDouble(h.sum) + "\n";
     out += "dob_request_duration_seconds_count{" + label + "} " + std::to_string(h.count) + "\n";
   }
-  const auto single = [&out](const char* name, const char* type, const char* help, long long value) {
-    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " +
-           std::to_string(value) + "\n";
+  const auto family = [&out](const char* name, const char* type, const char* help) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
   };
-  single("dob_inflight_requests", "gauge", "Requests being read, analysed or written.", g.inflight_requests);
-  single("dob_admitted_connections", "gauge",
-         "Connections admitted (waiting for a worker or being served); at most --max-inflight.", g.admitted_connections);
-  single("dob_queued_connections", "gauge", "Admitted connections waiting for a worker thread.", g.queued_connections);
-  single("dob_rejected_connections_total", "counter", "Connections beyond --max-inflight, answered 503.",
-         g.rejected_connections);
+  const auto single = [&](const char* name, const char* type, const char* help, long long value) {
+    family(name, type, help);
+    out += std::string(name) + " " + std::to_string(value) + "\n";
+  };
+  single("dob_inflight_requests", "gauge", "Requests from their first byte to their last.", g.inflight_requests);
+  family("dob_connections", "gauge", "Open connections by state (idle, reading a request, processing it, writing the answer).");
+  for (std::size_t i = 0; i < kConnectionStateNames.size(); ++i) {
+    out += "dob_connections{state=\"" + std::string(kConnectionStateNames[i]) + "\"} " + std::to_string(g.connections[i]) + "\n";
+  }
+  single("dob_connections_accepted_total", "counter", "Connections accepted since start.", g.connections_accepted);
+  family("dob_analyses", "gauge", "Analyses (requests and batch lines) queued for a worker or running; at most --max-inflight are admitted.");
+  out += "dob_analyses{state=\"queued\"} " + std::to_string(g.analyses_queued) + "\n";
+  out += "dob_analyses{state=\"running\"} " + std::to_string(g.analyses_running) + "\n";
+  single("dob_workers", "gauge", "Analysis worker threads (--threads).", g.workers);
+  family("dob_rejected_total", "counter", "Requests or connections answered 503 for load, by the limit reached.");
+  for (std::size_t i = 0; i < kRejectReasonNames.size(); ++i) {
+    out += "dob_rejected_total{reason=\"" + std::string(kRejectReasonNames[i]) + "\"} " + std::to_string(g.rejected[i]) + "\n";
+  }
+  family("dob_timeouts_total", "counter", "Connections timed out, by phase (header and body: answered 408; write and idle: closed).");
+  for (std::size_t i = 0; i < kTimeoutPhaseNames.size(); ++i) {
+    out += "dob_timeouts_total{phase=\"" + std::string(kTimeoutPhaseNames[i]) + "\"} " + std::to_string(g.timeouts[i]) + "\n";
+  }
+  single("dob_body_bytes_reserved", "gauge", "Request body bytes held now, across connections.", g.body_bytes_reserved);
+  single("dob_body_budget_bytes", "gauge", "The limit of request body bytes held at once (--body-budget-bytes).", g.body_budget_bytes);
   out += "# HELP dob_batch_lines_total Lines of POST /v1/batch, by outcome (skipped: the client left first).\n";
   out += "# TYPE dob_batch_lines_total counter\n";
   out += "dob_batch_lines_total{outcome=\"result\"} " + std::to_string(batch_results_) + "\n";
@@ -251,20 +325,104 @@ std::string ServiceMetrics::RenderPrometheus(const ServiceGauges& g) const {
   return out;
 }
 
+namespace {
+
+// Reads /proc/self/stat fields 14 (utime), 15 (stime), 22 (starttime), 23 (vsize), 24 (rss).
+// The command name (field 2) may hold spaces and parentheses: fields are counted after the last ')'.
+bool ReadStat(ProcessStats& p) {
+  std::FILE* f = std::fopen("/proc/self/stat", "r");
+  if (!f) return false;
+  char buf[2048];
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  buf[n] = '\0';
+  const char* at = std::strrchr(buf, ')');
+  if (!at) return false;
+  std::vector<std::string> fields;
+  std::istringstream in(at + 2);  // field 3 on
+  std::string field;
+  while (in >> field) fields.push_back(field);
+  if (fields.size() < 22) return false;
+  const double tick = static_cast<double>(sysconf(_SC_CLK_TCK));
+  const long page = sysconf(_SC_PAGESIZE);
+  p.cpu_seconds = (std::stod(fields[11]) + std::stod(fields[12])) / tick;  // fields 14, 15
+  const double start_ticks = std::stod(fields[19]);                        // field 22
+  p.virtual_bytes = std::stoll(fields[20]);                                // field 23
+  p.resident_bytes = std::stoll(fields[21]) * page;                        // field 24
+  // Boot time (btime in /proc/stat) + start ticks = the start in epoch seconds.
+  if (std::FILE* s = std::fopen("/proc/stat", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, s)) {
+      if (std::strncmp(line, "btime ", 6) == 0) {
+        p.start_time_seconds = std::strtod(line + 6, nullptr) + start_ticks / tick;
+        break;
+      }
+    }
+    std::fclose(s);
+  }
+  return true;
+}
+
+}  // namespace
+
+ProcessStats ReadProcessStats() {
+  ProcessStats p;
+  ReadStat(p);
+  if (DIR* dir = opendir("/proc/self/fd")) {
+    long long count = 0;
+    while (const dirent* e = readdir(dir)) {
+      if (e->d_name[0] != '.') ++count;
+    }
+    closedir(dir);
+    p.open_fds = count - 1;  // the listing's own descriptor
+  }
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) == 0) p.max_fds = static_cast<long long>(limit.rlim_cur);
+  return p;
+}
+
 HttpReply HandleReady(bool ready) {
   if (ready) return {200, kJsonContentType, R"({"status":"ready"})"};
   return ProblemReply(InvalidArgument("shutting down: in-flight requests finish, new ones should go elsewhere"), 503);
 }
 
 HttpReply HandleMetrics(const ServiceMetrics& metrics, const ServiceGauges& gauges) {
-  return {200, kPrometheusContentType, metrics.RenderPrometheus(gauges)};
+  std::string text = metrics.RenderPrometheus(gauges);
+  const ProcessStats p = ReadProcessStats();
+  const auto series = [&text](const char* name, const char* type, const char* help, const std::string& value) {
+    text += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " + value + "\n";
+  };
+  series("process_cpu_seconds_total", "counter", "Total user and system CPU time spent in seconds.", FormatDouble(p.cpu_seconds));
+  series("process_resident_memory_bytes", "gauge", "Resident memory size in bytes.", std::to_string(p.resident_bytes));
+  series("process_virtual_memory_bytes", "gauge", "Virtual memory size in bytes.", std::to_string(p.virtual_bytes));
+  series("process_open_fds", "gauge", "Number of open file descriptors.", std::to_string(p.open_fds));
+  series("process_max_fds", "gauge", "Maximum number of open file descriptors.", std::to_string(p.max_fds));
+  series("process_start_time_seconds", "gauge", "Start time of the process since unix epoch in seconds.",
+         FormatDouble(p.start_time_seconds));
+  text += "# HELP dob_build_info The version of dob-server (the value is always 1).\n# TYPE dob_build_info gauge\n";
+  text += "dob_build_info{version=\"" + LabelValue(DobVersion()) + "\"} 1\n";
+  return {200, kPrometheusContentType, std::move(text)};
 }
 
-HttpReply OverloadReply(const OperationsConfig& config) {
-  return ProblemReply(LimitExceeded("overloaded: " + std::to_string(config.max_inflight) +
-                                    " connections are already admitted (--max-inflight); retry after " +
-                                    std::to_string(config.retry_after_seconds) + " s"),
-                      503);
+HttpReply OverloadReply(const OperationsConfig& config, RejectReason reason) {
+  std::string what;
+  switch (reason) {
+    case RejectReason::kConnections:
+      what = std::to_string(config.max_connections) + " connections are open (--max-connections)";
+      break;
+    case RejectReason::kAnalyses:
+      what = std::to_string(config.max_inflight) + " analyses are queued or running (--max-inflight)";
+      break;
+    case RejectReason::kBodyBudget:
+      what = "the request bodies held across connections would exceed " + std::to_string(config.body_budget_bytes) +
+             " bytes (--body-budget-bytes)";
+      break;
+  }
+  HttpReply reply = ProblemReply(LimitExceeded("overloaded: " + what + "; retry after " +
+                                               std::to_string(config.retry_after_seconds) + " s"),
+                                 503);
+  reply.headers.emplace_back("Retry-After", std::to_string(config.retry_after_seconds));
+  return reply;
 }
 
 }  // namespace dob

@@ -53,6 +53,18 @@ StaticReply Serve(std::string_view document, const std::string& etag, const char
 
 }  // namespace
 
+const std::vector<std::pair<std::string, std::string>>& DashboardSecurityHeaders() {
+  static const std::vector<std::pair<std::string, std::string>> headers = {
+      {"Content-Security-Policy", "default-src 'none'; script-src '" + std::string(embedded::DashboardHtmlScriptHash()) +
+                                      "'; style-src '" + std::string(embedded::DashboardHtmlStyleHash()) +
+                                      "'; connect-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'; "
+                                      "frame-ancestors 'none'"},
+      {"X-Frame-Options", "DENY"},
+      {"Referrer-Policy", "no-referrer"},
+  };
+  return headers;
+}
+
 StaticReply HandleDashboard(std::string_view if_none_match) {
   static const std::string etag = Etag(embedded::DashboardHtml());
   return Serve(embedded::DashboardHtml(), etag, kHtmlContentType, if_none_match);

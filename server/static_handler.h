@@ -16,6 +16,8 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "server/handlers.h"
 
@@ -38,5 +40,12 @@ StaticReply HandleDashboard(std::string_view if_none_match = {});
 // GET /openapi.json: 200 with the OpenAPI 3.1 document (application/json), or 304 as above.
 // Cost: one copy of the document.
 StaticReply HandleOpenApi(std::string_view if_none_match = {});
+
+// The security headers of the dashboard's answers: a Content-Security-Policy that lets the
+// page run only its own inline script and style (by their SHA-256, computed at build time),
+// fetch only from this origin and be framed by no one (frame-ancestors 'none'; X-Frame-Options
+// for older browsers), and no referrer. (Every answer also carries X-Content-Type-Options:
+// nosniff, added by the transport.)
+const std::vector<std::pair<std::string, std::string>>& DashboardSecurityHeaders();
 
 }  // namespace dob

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails when a module includes a header from a module above it (polynomial ← core ← solvers ←
-# proto ← server), or when a public header (*.h) of a module exposes CGAL, cpp-httplib or
-# nlohmann::json. Usage: layering_test.sh SOURCE_DIR
+# proto ← server), or when a public header (*.h) of a module exposes CGAL, cpp-httplib,
+# Boost.Asio, Boost.Beast or nlohmann::json. Usage: layering_test.sh SOURCE_DIR
 set -u
 root=${1:-.}
 cd "$root" || exit 2
@@ -22,7 +22,7 @@ for i in "${!order[@]}"; do
 done
 for mod in "${order[@]}"; do
   # <module>/detail/ holds private implementation headers: exempt here, but see below.
-  hits=$(grep -RnE '#include +[<"](CGAL/|httplib\.h|nlohmann/)' "$mod" --include='*.h' --exclude-dir=detail 2>/dev/null)
+  hits=$(grep -RnE '#include +[<"](CGAL/|httplib\.h|nlohmann/|boost/asio|boost/beast)' "$mod" --include='*.h' --exclude-dir=detail 2>/dev/null)
   if [ -n "$hits" ]; then
     echo "layering: a public header of $mod/ includes a backend library header"
     echo "$hits"

@@ -2,7 +2,7 @@
 # at run time). Run by the build (server/CMakeLists.txt), not by hand:
 #
 #   cmake -DINPUT=in.html -DOUTPUT=out.cc -DFUNCTION=DashboardHtml
-#         [-DINLINE=path1|path2] [-DBASE=dir] -P embed.cmake
+#         [-DINLINE=path1|path2] [-DBASE=dir] [-DCSP=ON] -P embed.cmake
 #
 # Output: `std::string_view dob::embedded::FUNCTION()` returning the bytes of INPUT (a static
 # byte array, NUL-terminated, the NUL not counted). INLINE (paths relative to BASE, separated by
@@ -10,7 +10,11 @@
 # how the dashboard carries examples/paper-*.json without a second copy of them; the
 # placeholder is valid JavaScript, so the source page also opens (without the examples) from
 # disk. A placeholder whose file is not listed, or a listed file without a placeholder, fails
-# the build. Cost: linear in the file; the output is about 6 bytes of source per input byte.
+# the build. With CSP=ON (an HTML page with one inline <script> and one inline <style>), the
+# output also has `std::string_view dob::embedded::FUNCTIONScriptHash()` and `...StyleHash()`:
+# "sha256-<base64>" of each block's exact text, for the page's Content-Security-Policy (the
+# browser runs only an inline block whose hash the policy lists). Cost: linear in the file; the
+# output is about 6 bytes of source per input byte.
 cmake_minimum_required(VERSION 3.25)
 foreach(var INPUT OUTPUT FUNCTION)
   if(NOT DEFINED ${var})
@@ -37,6 +41,49 @@ if(left)
   message(FATAL_ERROR "embed.cmake: ${INPUT} has a placeholder ${left} that no INLINE file fills")
 endif()
 
+# "sha256-<base64 of the digest>" of the text between <tag> and </tag> (exactly one such block).
+function(inline_hash text tag out)
+  string(FIND "${text}" "<${tag}>" open)
+  string(FIND "${text}" "</${tag}>" close)
+  string(FIND "${text}" "<${tag}>" last REVERSE)
+  if(open EQUAL -1 OR close EQUAL -1 OR NOT open EQUAL last)
+    message(FATAL_ERROR "embed.cmake: CSP=ON needs exactly one inline <${tag}> block in ${INPUT}")
+  endif()
+  string(LENGTH "<${tag}>" tag_length)
+  math(EXPR begin "${open} + ${tag_length}")
+  math(EXPR length "${close} - ${begin}")
+  string(SUBSTRING "${text}" ${begin} ${length} block)
+  string(SHA256 hex "${block}")
+  set(alphabet "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/")
+  set(base64 "")
+  foreach(at RANGE 0 59 6)  # ten groups of three bytes: four characters each
+    string(SUBSTRING "${hex}" ${at} 6 group)
+    math(EXPR value "0x${group}")
+    foreach(shift 18 12 6 0)
+      math(EXPR index "(${value} >> ${shift}) & 63")
+      string(SUBSTRING "${alphabet}" ${index} 1 c)
+      string(APPEND base64 "${c}")
+    endforeach()
+  endforeach()
+  string(SUBSTRING "${hex}" 60 4 group)  # the last two bytes: three characters and "="
+  math(EXPR value "0x${group} << 2")
+  foreach(shift 12 6 0)
+    math(EXPR index "(${value} >> ${shift}) & 63")
+    string(SUBSTRING "${alphabet}" ${index} 1 c)
+    string(APPEND base64 "${c}")
+  endforeach()
+  set(${out} "sha256-${base64}=" PARENT_SCOPE)
+endfunction()
+set(hash_functions "")
+if(CSP)
+  inline_hash("${text}" script script_hash)
+  inline_hash("${text}" style style_hash)
+  set(hash_functions "
+std::string_view ${FUNCTION}ScriptHash() { return \"${script_hash}\"; }
+std::string_view ${FUNCTION}StyleHash() { return \"${style_hash}\"; }
+")
+endif()
+
 # The text as bytes: write it out, read it back as hex, 20 bytes to a line.
 file(WRITE "${OUTPUT}.txt" "${text}")
 file(READ "${OUTPUT}.txt" hex HEX)
@@ -59,6 +106,6 @@ const unsigned char kBytes[] = {
 }  // namespace
 
 std::string_view ${FUNCTION}() { return {reinterpret_cast<const char*>(kBytes), ${size}}; }
-
+${hash_functions}
 }  // namespace dob::embedded
 ")

@@ -12,6 +12,9 @@ namespace dob::embedded {
 // server/dashboard/index.html with examples/paper-interval.json and examples/paper-affine.json
 // inlined at its placeholders: the self-contained dashboard served at GET /.
 std::string_view DashboardHtml();
+// "sha256-<base64>" of the page's inline <script> and <style> blocks (its Content-Security-Policy).
+std::string_view DashboardHtmlScriptHash();
+std::string_view DashboardHtmlStyleHash();
 
 // proto/schema/openapi.json: the OpenAPI 3.1 document served at GET /openapi.json.
 std::string_view OpenApiJson();

@@ -151,7 +151,7 @@ TEST_F(HttpServerTest, WrongMethodIs405Problem) {
   auto res = client->Get("/v1/g-lower");
   ExpectProblemReply(res, 405);
   if (res) {
-    EXPECT_EQ(res->get_header_value("Allow"), "POST");
+    EXPECT_EQ(res->get_header_value("Allow"), "POST, OPTIONS");
   }
   EXPECT_EQ(CheckGoodRequest(*client), "");
 }

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <set>
 #include <sstream>
 
 #include "bad_requests.h"
 #include "proto/response.h"
+#include "server/version.h"
 
 namespace dob {
 namespace {
@@ -59,11 +62,55 @@ TEST(OperationsFlags, DefaultsFlagsAndEnvironment) {
   EXPECT_EQ(f.cors_origins, std::vector<std::string>{"https://flag.example"});  // flags win
 }
 
+// The transport's limits and timeouts: documented defaults, each settable by flag or environment.
+TEST(OperationsFlags, TransportLimits) {
+  OperationsConfig d;
+  EXPECT_EQ(d.max_connections, 10000);
+  EXPECT_EQ(d.io_threads, 1);
+  EXPECT_EQ(d.header_timeout_ms, 10000);
+  EXPECT_EQ(d.idle_timeout_ms, 5000);
+  EXPECT_EQ(d.body_timeout_ms, 10000);
+  EXPECT_EQ(d.body_min_rate, 16384);
+  EXPECT_EQ(d.write_timeout_ms, 10000);
+  EXPECT_EQ(d.max_header_bytes, 16384);
+  EXPECT_EQ(d.max_header_fields, 100);
+  EXPECT_EQ(d.body_budget_bytes, 256LL << 20);
+  EXPECT_TRUE(d.allowed_hosts.empty());
+  std::vector<std::string> args = {"--max-connections=50", "--io-threads", "2", "--header-timeout-ms", "300",
+                                   "--idle-timeout-ms=400", "--body-timeout-ms=500", "--body-min-rate=600",
+                                   "--write-timeout-ms=700", "--max-header-bytes=8192", "--max-header-fields=20",
+                                   "--body-budget-bytes=4194304", "--allowed-hosts", "dob.example.org,localhost", "rest"};
+  OperationsConfig c;
+  ASSERT_TRUE(ApplyOperationsFlags(args, c).ok());
+  EXPECT_EQ(args, std::vector<std::string>{"rest"});
+  EXPECT_EQ(c.max_connections, 50);
+  EXPECT_EQ(c.io_threads, 2);
+  EXPECT_EQ(c.header_timeout_ms, 300);
+  EXPECT_EQ(c.idle_timeout_ms, 400);
+  EXPECT_EQ(c.body_timeout_ms, 500);
+  EXPECT_EQ(c.body_min_rate, 600);
+  EXPECT_EQ(c.write_timeout_ms, 700);
+  EXPECT_EQ(c.max_header_bytes, 8192);
+  EXPECT_EQ(c.max_header_fields, 20);
+  EXPECT_EQ(c.body_budget_bytes, 4194304);
+  EXPECT_EQ(c.allowed_hosts, "dob.example.org,localhost");
+  ScopedEnv budget("DOB_BODY_BUDGET_BYTES", "8388608");
+  ScopedEnv hosts("DOB_ALLOWED_HOSTS", "*");
+  std::vector<std::string> none;
+  OperationsConfig e;
+  ASSERT_TRUE(ApplyOperationsFlags(none, e).ok());
+  EXPECT_EQ(e.body_budget_bytes, 8388608);
+  EXPECT_EQ(e.allowed_hosts, "*");
+}
+
 TEST(OperationsFlags, BadValuesAreNamed) {
   const std::vector<std::vector<std::string>> bad = {
       {"--max-inflight", "0"},         {"--max-inflight", "x"},          {"--max-inflight"},
       {"--cors-origin", "example.com"}, {"--cors-origin", "https://a/b"}, {"--cors-origin", "ftp://a"},
       {"--shutdown-delay-ms", "-1"},   {"--keep-alive-requests", "0"},   {"--keep-alive-requests", "1000001"},
+      {"--max-connections", "0"},      {"--io-threads", "65"},           {"--header-timeout-ms", "0"},
+      {"--body-min-rate", "0"},        {"--max-header-bytes", "100"},    {"--max-header-fields", "1"},
+      {"--body-budget-bytes", "99999999999999999999"}, {"--write-timeout-ms", "1.5"},
   };
   for (std::vector<std::string> args : bad) {
     OperationsConfig c;
@@ -134,9 +181,15 @@ TEST(ServiceMetrics, PrometheusExposition) {
   m.AddBatchLines(5, 2, 1);
   ServiceGauges g;
   g.inflight_requests = 3;
-  g.admitted_connections = 4;
-  g.queued_connections = 1;
-  g.rejected_connections = 7;
+  g.connections = {10, 2, 3, 4};
+  g.connections_accepted = 40;
+  g.analyses_queued = 5;
+  g.analyses_running = 2;
+  g.rejected = {7, 8, 9};
+  g.timeouts = {1, 2, 3, 4};
+  g.body_bytes_reserved = 1234;
+  g.body_budget_bytes = 5678;
+  g.workers = 4;
   g.ready = false;
   const std::string text = m.RenderPrometheus(g);
   EXPECT_EQ(Series(text, "dob_requests_total{route=\"/v1/g-lower\",status=\"200\"}"), 2);
@@ -150,9 +203,21 @@ TEST(ServiceMetrics, PrometheusExposition) {
   EXPECT_EQ(Series(text, "dob_request_duration_seconds_count{route=\"/v1/g-lower\"}"), 3);
   EXPECT_NEAR(Series(text, "dob_request_duration_seconds_sum{route=\"/v1/g-lower\"}"), 100.0304, 1e-9);
   EXPECT_EQ(Series(text, "dob_inflight_requests"), 3);
-  EXPECT_EQ(Series(text, "dob_admitted_connections"), 4);
-  EXPECT_EQ(Series(text, "dob_queued_connections"), 1);
-  EXPECT_EQ(Series(text, "dob_rejected_connections_total"), 7);
+  EXPECT_EQ(Series(text, "dob_connections{state=\"idle\"}"), 10);
+  EXPECT_EQ(Series(text, "dob_connections{state=\"reading\"}"), 2);
+  EXPECT_EQ(Series(text, "dob_connections{state=\"processing\"}"), 3);
+  EXPECT_EQ(Series(text, "dob_connections{state=\"writing\"}"), 4);
+  EXPECT_EQ(Series(text, "dob_connections_accepted_total"), 40);
+  EXPECT_EQ(Series(text, "dob_analyses{state=\"queued\"}"), 5);
+  EXPECT_EQ(Series(text, "dob_analyses{state=\"running\"}"), 2);
+  EXPECT_EQ(Series(text, "dob_workers"), 4);
+  EXPECT_EQ(Series(text, "dob_rejected_total{reason=\"connections\"}"), 7);
+  EXPECT_EQ(Series(text, "dob_rejected_total{reason=\"analyses\"}"), 8);
+  EXPECT_EQ(Series(text, "dob_rejected_total{reason=\"body_budget\"}"), 9);
+  EXPECT_EQ(Series(text, "dob_timeouts_total{phase=\"header\"}"), 1);
+  EXPECT_EQ(Series(text, "dob_timeouts_total{phase=\"idle\"}"), 4);
+  EXPECT_EQ(Series(text, "dob_body_bytes_reserved"), 1234);
+  EXPECT_EQ(Series(text, "dob_body_budget_bytes"), 5678);
   EXPECT_EQ(Series(text, "dob_batch_lines_total{outcome=\"result\"}"), 5);
   EXPECT_EQ(Series(text, "dob_batch_lines_total{outcome=\"skipped\"}"), 1);
   EXPECT_EQ(Series(text, "dob_ready"), 0);
@@ -167,7 +232,7 @@ TEST(ServiceMetrics, PrometheusExposition) {
     if (line.rfind("# ", 0) == 0) continue;
     const std::size_t space = line.rfind(' ');
     ASSERT_NE(space, std::string::npos) << line;
-    EXPECT_EQ(line.rfind("dob_", 0), 0u) << line;
+    EXPECT_EQ(line.rfind("dob_", 0), 0u) << line;  // RenderPrometheus: the service's own series
     std::size_t used = 0;
     std::stod(line.substr(space + 1), &used);
     EXPECT_EQ(used, line.size() - space - 1) << line;
@@ -187,13 +252,51 @@ TEST(Replies, ReadyMetricsOverload) {
 
   OperationsConfig config;
   config.max_inflight = 5;
-  HttpReply busy = OverloadReply(config);
-  EXPECT_EQ(busy.status, 503);
-  EXPECT_NE(Json::parse(busy.body)["detail"].get<std::string>().find("--max-inflight"), std::string::npos);
+  config.retry_after_seconds = 2;
+  const std::pair<RejectReason, const char*> reasons[] = {{RejectReason::kAnalyses, "--max-inflight"},
+                                                          {RejectReason::kConnections, "--max-connections"},
+                                                          {RejectReason::kBodyBudget, "--body-budget-bytes"}};
+  for (const auto& [reason, flag] : reasons) {
+    HttpReply busy = OverloadReply(config, reason);
+    EXPECT_EQ(busy.status, 503);
+    EXPECT_EQ(Json::parse(busy.body)["type"], "urn:dob-robust:problem:unavailable");
+    EXPECT_NE(Json::parse(busy.body)["detail"].get<std::string>().find(flag), std::string::npos) << flag;
+    ASSERT_EQ(busy.headers.size(), 1u);
+    EXPECT_EQ(busy.headers[0], (std::pair<std::string, std::string>{"Retry-After", "2"}));
+  }
 
   HttpReply metrics = HandleMetrics(ServiceMetrics{}, ServiceGauges{});
   EXPECT_EQ(metrics.status, 200);
   EXPECT_EQ(metrics.content_type, kPrometheusContentType);
+}
+
+// process_* with Prometheus's own names and values that match the process, and dob_build_info
+// with the version --version prints.
+TEST(Replies, ProcessMetricsAndBuildInfo) {
+  const std::string text = HandleMetrics(ServiceMetrics{}, ServiceGauges{}).body;
+  for (const char* type : {"# TYPE process_cpu_seconds_total counter", "# TYPE process_resident_memory_bytes gauge",
+                           "# TYPE process_virtual_memory_bytes gauge", "# TYPE process_open_fds gauge",
+                           "# TYPE process_max_fds gauge", "# TYPE process_start_time_seconds gauge",
+                           "# TYPE dob_build_info gauge"}) {
+    EXPECT_NE(text.find(type), std::string::npos) << type;
+  }
+  EXPECT_EQ(Series(text, "dob_build_info{version=\"" + std::string(DobVersion()) + "\"}"), 1);
+  // The test process: some CPU used, a resident set of at least a megabyte, stdin/out/err open,
+  // started within the last day.
+  EXPECT_GT(Series(text, "process_resident_memory_bytes"), 1 << 20);
+  EXPECT_GE(Series(text, "process_virtual_memory_bytes"), Series(text, "process_resident_memory_bytes"));
+  EXPECT_GE(Series(text, "process_open_fds"), 3);
+  EXPECT_GE(Series(text, "process_max_fds"), Series(text, "process_open_fds"));
+  EXPECT_GE(Series(text, "process_cpu_seconds_total"), 0);
+  const double now = static_cast<double>(std::time(nullptr));
+  EXPECT_GT(Series(text, "process_start_time_seconds"), now - 86400);
+  EXPECT_LE(Series(text, "process_start_time_seconds"), now + 1);
+  // Opening a file shows in process_open_fds.
+  const double before = ReadProcessStats().open_fds;
+  std::FILE* f = std::fopen("/proc/self/stat", "r");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(ReadProcessStats().open_fds, before + 1);
+  std::fclose(f);
 }
 
 }  // namespace

@@ -113,6 +113,21 @@ std::string RequestHead(const std::string& method, const std::string& path, std:
          "\r\nContent-Length: " + std::to_string(length) + "\r\nConnection: close\r\n\r\n";
 }
 
+// The payload of a chunked body (RFC 9112 §7.1): the chunks' data joined, sizes and CRLFs gone.
+std::string Dechunk(const std::string& body) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < body.size()) {
+    const std::size_t eol = body.find("\r\n", at);
+    if (eol == std::string::npos) break;
+    const std::size_t size = std::stoul(body.substr(at, eol - at), nullptr, 16);
+    if (size == 0) break;
+    out.append(body, eol + 2, size);
+    at = eol + 2 + size + 2;
+  }
+  return out;
+}
+
 std::vector<Json> NdjsonLines(const std::string& body) {
   std::vector<Json> out;
   std::istringstream in(body);
@@ -196,7 +211,7 @@ TEST(BatchHttp, Refusals) {
   EXPECT_EQ(NdjsonLines(ok->body).size(), 1u);
   auto get = client->Get("/v1/batch");
   ExpectProblem(get, 405);
-  EXPECT_EQ(get->get_header_value("Allow"), "POST");
+  EXPECT_EQ(get->get_header_value("Allow"), "POST, OPTIONS");
 }
 
 // The client reads one line and leaves: the server stops scheduling lines (skipped > 0 in its
@@ -296,7 +311,7 @@ TEST(ShutdownHttp, InFlightRequestFinishesAcrossStop) {
   EXPECT_EQ(ts.server().Stats().inflight_requests, 0);
 }
 
-// The same for a batch whose body is still arriving: it is answered whole.
+// The same for a batch whose body is still arriving: it is answered in full, streamed as always.
 TEST(ShutdownHttp, InFlightBatchFinishesAcrossStop) {
   TestServer ts(TestServer::Quiet(2));
   const std::string body = PaperLine() + "\nnot json\n" + PaperLine() + "\n";
@@ -308,7 +323,8 @@ TEST(ShutdownHttp, InFlightBatchFinishesAcrossStop) {
   ASSERT_TRUE(raw.Send(body.substr(40)));
   const std::string answer = raw.ReadToEnd();
   ASSERT_EQ(answer.rfind("HTTP/1.1 200", 0), 0u) << answer.substr(0, 300);
-  std::vector<Json> lines = NdjsonLines(answer.substr(answer.find("\r\n\r\n") + 4));
+  EXPECT_NE(answer.find("Transfer-Encoding: chunked"), std::string::npos);
+  std::vector<Json> lines = NdjsonLines(Dechunk(answer.substr(answer.find("\r\n\r\n") + 4)));
   ASSERT_EQ(lines.size(), 3u) << answer.substr(0, 600);
   EXPECT_NEAR(lines[0]["result"]["g_lower"].get<double>(), kPaperOuterGLower, 1e-12 * kPaperOuterGLower);
   EXPECT_EQ(lines[1]["error"]["status"], 400);
@@ -319,24 +335,46 @@ TEST(ShutdownHttp, InFlightBatchFinishesAcrossStop) {
 
 // --- overload ---
 
-// One worker, one admitted connection: while it is busy, another connection is answered 503
-// with Retry-After at once (probes and scrapes still answered), and is served again once the
-// first one is done.
+// A /v1/family body whose exact analysis takes seconds: degree 30 in s, 12 interval parameters,
+// a free parameter entering with degree 30 (its Hurwitz determinants are large polynomials in g).
+std::string SlowFamilyBody() {
+  Json coefficients = Json::array();
+  for (int k = 30; k >= 0; --k) {
+    // C(30, k)·(g+1)^(30−k) + g²·(k mod 3), plus q_k on the 12 lowest coefficients.
+    double binomial = 1;
+    for (int i = 1; i <= k; ++i) binomial = binomial * (30 - k + i) / i;
+    std::string c = std::to_string(static_cast<long long>(binomial + 0.5)) + "*(g+1)^" + std::to_string(30 - k) +
+                    " + g^2*" + std::to_string(k % 3);
+    if (k < 12) c += " + q" + std::to_string(k);
+    coefficients.push_back(c);
+  }
+  Json parameters = Json::object();
+  for (int k = 0; k < 12; ++k) parameters["q" + std::to_string(k)] = {"-1/10", "1/10"};
+  return Json{{"coefficients", coefficients}, {"parameters", parameters}, {"free", {{"name", "g"}, {"range", {-5, nullptr}}}}}
+      .dump();
+}
+
+// --max-inflight counts analyses: one worker, one analysis admitted; while it runs, another
+// analysis is answered 503 with Retry-After at once, while probes and scrapes are answered by
+// the I/O thread; once it is done, analyses are served again.
 TEST(OverloadHttp, BeyondMaxInflightIs503) {
   HttpServerOptions options = TestServer::Quiet(1);
   options.operations.max_inflight = 1;
+  options.service.time_limit = std::chrono::milliseconds(1500);  // the slow family ends in a 504
   TestServer ts(options);
-  const std::string body = testing::kPaperRequest;
+  const std::string slow = SlowFamilyBody();
   RawConnection busy(ts.port());
   ASSERT_TRUE(busy.connected());
-  ASSERT_TRUE(busy.Send(RequestHead("POST", "/v1/g-lower", body.size()) + body.substr(0, 40)));
-  ASSERT_TRUE(WaitFor([&] { return ts.server().Stats().inflight_requests == 1; }));
-  EXPECT_EQ(ts.server().Stats().admitted_connections, 1);
+  ASSERT_TRUE(busy.Send(RequestHead("POST", "/v1/family", slow.size()) + slow));
+  ASSERT_TRUE(WaitFor([&] { return ts.server().Stats().analyses_running == 1; }));
 
+  const std::string body = testing::kPaperRequest;
   auto refused = ts.Client()->Post("/v1/g-lower", body, "application/json");
   ExpectProblem(refused, 503);
   EXPECT_EQ(refused->get_header_value("Retry-After"), "1");
   EXPECT_EQ(Json::parse(refused->body, nullptr, false)["type"], "urn:dob-robust:problem:unavailable");
+  EXPECT_NE(Json::parse(refused->body, nullptr, false)["detail"].get<std::string>().find("--max-inflight"),
+            std::string::npos);
   EXPECT_FALSE(refused->get_header_value("X-Request-Id").empty());
   auto health = ts.Client()->Get("/healthz");
   ASSERT_TRUE(health);
@@ -344,13 +382,14 @@ TEST(OverloadHttp, BeyondMaxInflightIs503) {
   auto metrics = ts.Client()->Get("/metrics");
   ASSERT_TRUE(metrics);
   EXPECT_EQ(metrics->status, 200);
-  EXPECT_GE(MetricValue(metrics->body, "dob_rejected_connections_total"), 3);
-  EXPECT_EQ(MetricValue(metrics->body, "dob_admitted_connections"), 1);
+  EXPECT_GE(MetricValue(metrics->body, "dob_rejected_total{reason=\"analyses\"}"), 1);
+  EXPECT_EQ(MetricValue(metrics->body, "dob_analyses{state=\"running\"}"), 1);
+  EXPECT_EQ(MetricValue(metrics->body, "dob_connections{state=\"processing\"}"), 1);
   EXPECT_GE(MetricValue(metrics->body, "dob_requests_total{route=\"/v1/g-lower\",status=\"503\"}"), 1);
 
-  ASSERT_TRUE(busy.Send(body.substr(40)));
-  EXPECT_TRUE(IsGoodAnswer(busy.ReadToEnd()));
-  ASSERT_TRUE(WaitFor([&] { return ts.server().Stats().admitted_connections == 0; }));
+  const std::string answer = busy.ReadToEnd();
+  EXPECT_EQ(answer.rfind("HTTP/1.1 504", 0), 0u) << answer.substr(0, 300);
+  ASSERT_TRUE(WaitFor([&] { return ts.server().Stats().analyses_running == 0; }));
   auto again = ts.Client()->Post("/v1/g-lower", body, "application/json");
   ASSERT_TRUE(again);
   EXPECT_EQ(again->status, 200);

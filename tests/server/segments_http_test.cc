@@ -1,9 +1,8 @@
-// How dob-server's responses leave the socket (server/http_ops.cc, "One response, one TCP
-// segment"): on a kept-alive connection each response is one TCP segment, counted by the
-// client's own kernel (tcpi_data_segs_in of TCP_INFO). The first response of a connection is
-// written as cpp-httplib writes it, head and body apart: the count shows the difference.
-// Its own file: <linux/tcp.h> (the kernel's full tcp_info) cannot meet httplib.h's
-// <netinet/tcp.h> in one translation unit.
+// How dob-server's responses leave the socket (server/http_server.h: "each answer is one
+// gathered write"): every response, the first of a connection included, is one TCP segment,
+// counted by the client's own kernel (tcpi_data_segs_in of TCP_INFO). A head written apart from
+// its body would count two. Its own file: <linux/tcp.h> (the kernel's full tcp_info) cannot
+// meet httplib.h's <netinet/tcp.h> in one translation unit.
 #include <arpa/inet.h>
 #include <linux/tcp.h>
 #include <netinet/in.h>
@@ -83,7 +82,7 @@ TEST(ResponseSegmentsHttp, OneSegmentPerResponseOnAKeptConnection) {
     ASSERT_TRUE(c.connected());
     ASSERT_EQ(c.RoundTrip("GET", "/healthz", "").rfind("HTTP/1.1 200", 0), 0u);
     const unsigned first = c.DataSegmentsIn();
-    EXPECT_GE(first, 2u) << "the first response: head and body as cpp-httplib writes them";
+    EXPECT_EQ(first, 1u) << "the first response: head and body in one write";
     constexpr unsigned kKept = 20;
     for (unsigned i = 0; i < kKept; ++i) {
       const bool analysis = i % 2 == 1;
@@ -94,11 +93,9 @@ TEST(ResponseSegmentsHttp, OneSegmentPerResponseOnAKeptConnection) {
         EXPECT_NE(answer.find("\"g_lower\":24.0173"), std::string::npos);
       }
     }
-    // One per response; uncorked it would be two (head, body). A slack of two for a 200 ms
-    // stall between cpp-httplib's writes (the kernel then sends the corked head alone).
+    // One per response; written apart, head and body would be two.
     const unsigned kept = c.DataSegmentsIn() - first;
-    EXPECT_GE(kept, kKept);
-    EXPECT_LE(kept, kKept + 2);
+    EXPECT_EQ(kept, kKept);
   }
 }
 

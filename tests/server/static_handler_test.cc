@@ -12,6 +12,7 @@
 // required, additionalProperties, propertyNames, items, prefixItems, minItems, maxItems,
 // uniqueItems, minimum, maximum, pattern, oneOf, anyOf.
 #include "server/static_handler.h"
+#include "server/http_routes.h"
 
 #include <gtest/gtest.h>
 
@@ -278,26 +279,15 @@ TEST(HandleOpenApi, EveryReferenceResolves) {
   }
 }
 
-// The document's paths and methods are exactly the routes server/http_server.cc registers:
-// svr.Get("/path", …) and the loop form for (const char* p : {"/a", "/b"}) { svr.Get(p, …) }.
-// A pattern route (OPTIONS ".*", the CORS preflight) is described in info.description instead.
+// The document's paths and methods are exactly the server's route table (server/http_routes.h,
+// kRouteTable, which the door dispatches on). HEAD on the GET routes and OPTIONS on every route
+// (the CORS preflight) are described in info.description instead.
 TEST(HandleOpenApi, DescribesExactlyTheServersRoutes) {
-  const std::string source = ReadSource("server/http_server.cc");
-  const std::regex route(R"re(svr\.(Get|Post|Put|Patch|Delete|Options)\(\s*"([^"]+)")re");
-  const std::regex loop(R"re(for\s*\(\s*const char\*\s*(\w+)\s*:\s*\{([^}]*)\}\s*\)\s*\{\s*svr\.(Get|Post|Put|Patch|Delete)\(\s*(\w+)\s*,)re");
-  const std::regex quoted(R"re("([^"]+)")re");
   std::set<std::string> in_code, in_doc;
-  const auto add = [&](std::string method, const std::string& path) {
+  for (const Route& r : kRouteTable) {
+    std::string method(r.method);
     for (char& c : method) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (path.find_first_of("*()[]^$\\") == std::string::npos) in_code.insert(method + " " + path);
-  };
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), route); it != std::sregex_iterator(); ++it) {
-    add((*it)[1], (*it)[2]);
-  }
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), loop); it != std::sregex_iterator(); ++it) {
-    if ((*it)[1] != (*it)[4]) continue;
-    const std::string list = (*it)[2];
-    for (auto q = std::sregex_iterator(list.begin(), list.end(), quoted); q != std::sregex_iterator(); ++q) add((*it)[3], (*q)[1]);
+    in_code.insert(method + " " + std::string(r.path));
   }
   for (const auto& [path, item] : Doc()["paths"].items()) {
     for (const auto& [method, op] : item.items()) {
