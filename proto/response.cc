@@ -321,7 +321,7 @@ int HttpStatusFor(const Status& status) {
   return 500;
 }
 
-std::string EncodeProblem(const Status& status, int http_status, int indent) {
+std::string EncodeProblem(const Status& status, int http_status, int indent, std::string_view type) {
   std::string slug = StatusCodeName(status.code());
   for (char& c : slug) c = c == ' ' ? '-' : c;
   const char* title = "Invalid request";
@@ -357,6 +357,7 @@ std::string EncodeProblem(const Status& status, int http_status, int indent) {
   for (const TransportKind& k : kTransport) {
     if (k.status == http_status && k.slug) slug = k.slug, title = k.title;
   }
+  if (!type.empty()) slug = std::string(type);
   json out{{"type", "urn:dob-robust:problem:" + slug},
            {"title", title},
            {"status", http_status},

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "polynomial/status.h"
 #include "solvers/analyze.h"
@@ -35,8 +36,9 @@ int HttpStatusFor(const Status& status);
 // type names their kind: 404 not-found, 405 method-not-allowed, 408 request-timeout, 411
 // length-required, 413 payload-too-large, 415 unsupported-media-type, 417 expectation-failed,
 // 421 misdirected-request, 431 header-fields-too-large, 503 unavailable, 505
-// http-version-not-supported.
-std::string EncodeProblem(const Status& status, int http_status, int indent = -1);
+// http-version-not-supported. A non-empty `type` names the kind instead (e.g. "bad-request" for
+// a malformed HTTP message, which no Status code describes).
+std::string EncodeProblem(const Status& status, int http_status, int indent = -1, std::string_view type = {});
 inline std::string EncodeProblem(const Status& status) { return EncodeProblem(status, HttpStatusFor(status)); }
 
 inline constexpr const char* kProblemContentType = "application/problem+json";

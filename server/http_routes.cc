@@ -42,23 +42,28 @@ bool IsJsonMediaType(std::string_view content_type) {
          type.compare(type.size() - 5, 5, "+json") == 0;
 }
 
-// The host part of a Host header: "example.org:8080" → "example.org", "[::1]:80" → "::1".
+// ":8080", ":" or "" (RFC 3986: port = *DIGIT).
+bool IsPortSuffix(std::string_view rest) {
+  if (rest.empty()) return true;
+  return rest.front() == ':' && std::all_of(rest.begin() + 1, rest.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// The host part of a Host header: "example.org:8080" → "example.org", "[::1]:80" → "::1";
+// nullopt when it is not host[:port].
 std::optional<std::string> HostPart(std::string_view value) {
   value = Trim(value);
   if (value.empty()) return std::nullopt;
   if (value.front() == '[') {
     const std::size_t close = value.find(']');
-    if (close == std::string_view::npos) return std::nullopt;
-    std::string_view rest = value.substr(close + 1);
-    if (!rest.empty() && rest.front() != ':') return std::nullopt;
+    if (close == std::string_view::npos || !IsPortSuffix(value.substr(close + 1))) return std::nullopt;
     return Lower(value.substr(1, close - 1));
   }
   const std::size_t colon = value.find(':');
   if (colon != std::string_view::npos && value.find(':', colon + 1) != std::string_view::npos) {
     return Lower(value);  // a bare IPv6 address
   }
-  std::string_view host = value.substr(0, colon);
-  if (host.empty()) return std::nullopt;
+  const std::string_view host = value.substr(0, colon);
+  if (host.empty() || (colon != std::string_view::npos && !IsPortSuffix(value.substr(colon)))) return std::nullopt;
   return Lower(host);
 }
 
@@ -130,7 +135,10 @@ HttpReply TransportProblem(ProblemKind kind, const std::string& detail) {
                                 kind == ProblemKind::kUnavailable
                             ? LimitExceeded(detail)
                             : InvalidArgument(detail);
-  return ProblemReply(status, HttpStatusOf(kind));
+  const int http_status = HttpStatusOf(kind);
+  // A malformed HTTP message is its own kind; a 400 of the decoders keeps its Status's type.
+  const std::string_view type = kind == ProblemKind::kBadRequest ? "bad-request" : "";
+  return {http_status, kProblemContentType, EncodeProblem(status, http_status, -1, type)};
 }
 
 AllowedHosts DefaultAllowedHosts(const std::string& bind_address) {

@@ -56,6 +56,9 @@ using error_code = boost::system::error_code;
 constexpr std::size_t kReadChunk = 16 << 10;        // bytes asked of one read
 constexpr std::size_t kLargeBody = 1 << 20;         // bodies above this are returned to the system
 constexpr auto kLingerTime = std::chrono::seconds(2);  // reading after our last answer, before close
+// A connection refused for the cap has sent next to nothing: a short linger, so that a flood of
+// them cannot hold descriptors for long.
+constexpr auto kRefusedLingerTime = std::chrono::milliseconds(200);
 
 void ReleaseLargeBody(std::string& body) {
   const bool large = body.capacity() > kLargeBody;
@@ -149,7 +152,7 @@ struct FanOut {
   std::size_t next_start = 0, next_emit = 0;
   int running = 0;
   std::map<std::size_t, std::string> done;  // finished, not yet emitted
-  bool stopped = false;                     // the client left: start nothing more
+  std::atomic<bool> stopped{false};         // the client left: start nothing more (read by workers)
 };
 
 // A streamed POST /v1/batch.
@@ -275,12 +278,15 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
 
   // --- reading ---
+  // Reads go to a buffer of their own and are then appended to in_: Parse() consumes in_ while a
+  // read is pending (the watch for the peer leaving), and a flat_buffer's prepared region moves
+  // when it is emptied.
   void ReadMore() {
     if (read_pending_ || closed_ || read_closed_) return;
-    const std::size_t room = in_.max_size() - in_.size();
+    const std::size_t room = lingering_ ? kReadChunk : in_.max_size() - in_.size();
     if (room == 0) return;  // a pipelined request fills the buffer: parsed once this one is done
     read_pending_ = true;
-    socket_.async_read_some(in_.prepare(std::min(kReadChunk, room)),
+    socket_.async_read_some(net::buffer(read_buffer_.data(), std::min(read_buffer_.size(), room)),
                             [self = shared_from_this()](const error_code& ec, std::size_t n) { self->OnRead(ec, n); });
   }
 
@@ -293,12 +299,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
       PeerGone();
       return;
     }
-    if (lingering_) {  // after our last answer: discard until the peer closes
-      in_.consume(in_.size());
-      in_.commit(n);
-      in_.consume(n);
-      return ReadMore();
-    }
+    if (lingering_) return ReadMore();  // after our last answer: discard until the peer closes
+    net::buffer_copy(in_.prepare(n), net::buffer(read_buffer_.data(), n));
     in_.commit(n);
     if (state_ == ConnectionState::kIdle || state_ == ConnectionState::kReading) {
       Parse();
@@ -504,10 +506,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
       const std::size_t i = f.next_start++;
       ++f.running;
       ++shared_.analyses_queued;
-      net::post(*shared_.workers, [self = shared_from_this(), i, guard = net::make_work_guard(shared_.ioc)] {
+      // The FanOut outlives its items: it is released only once none is running.
+      net::post(*shared_.workers, [self = shared_from_this(), fan = &f, i, guard = net::make_work_guard(shared_.ioc)] {
         --self->shared_.analyses_queued;
         ++self->shared_.analyses_running;
-        std::string out = self->fan_->stopped ? std::string() : self->fan_->work(i);
+        std::string out = fan->stopped ? std::string() : fan->work(i);
         --self->shared_.analyses_running;
         net::post(self->socket_.get_executor(), [self, i, out = std::move(out)]() mutable {
           self->OnItemDone(i, std::move(out));
@@ -776,12 +779,13 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // not read yet (RFC 9112 §9.6).
   void LingeringClose() {
     if (closed_) return;
+    const auto linger = admitted_ ? Clock::duration(kLingerTime) : Clock::duration(kRefusedLingerTime);
     if (read_closed_) return Close();
     error_code ignored;
     socket_.shutdown(tcp::socket::shutdown_send, ignored);
     lingering_ = true;
     EnterState(ConnectionState::kIdle);
-    ArmTimer(Clock::now() + kLingerTime, Phase::kLinger);
+    ArmTimer(Clock::now() + linger, Phase::kLinger);
     in_.consume(in_.size());
     ReadMore();
   }
@@ -809,7 +813,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   tcp::socket socket_;
   Shared& shared_;
   net::steady_timer timer_;
-  beast::flat_buffer in_;
+  beast::flat_buffer in_;                       // bytes received, not yet parsed
+  std::array<char, kReadChunk> read_buffer_{};  // what the pending read fills
   const bool admitted_;
   bool registered_ = false;
 

@@ -29,9 +29,11 @@ for mod in "${order[@]}"; do
     fail=1
   fi
 done
+# <module>/detail/ is private to the module and its own tests (tests/<module>/, and the fuzz
+# harnesses, which drive the private parts of every module on purpose).
 for mod in "${order[@]}"; do
-  hits=$(grep -RnE '#include +"[a-z]+/detail/' . --include='*.h' --include='*.cc' 2>/dev/null |
-         grep -vE "^\./$mod/.*#include +\"$mod/detail/" | grep -E "\"$mod/detail/")
+  hits=$(grep -RnE '#include +"[a-z]+/detail/' . --include='*.h' --include='*.cc' --exclude-dir='build*' 2>/dev/null |
+         grep -vE "^\./($mod|tests/$mod|tests/fuzz)/.*#include +\"$mod/detail/" | grep -E "\"$mod/detail/")
   if [ -n "$hits" ]; then
     echo "layering: $mod/detail/ is private to $mod/"
     echo "$hits"

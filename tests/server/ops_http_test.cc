@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "bad_requests.h"
+#include "raw_connection.h"
 #include "serving_server.h"
 
 namespace dob {
@@ -33,15 +34,9 @@ namespace {
 
 using testing::Json;
 using testing::kPaperOuterGLower;
-
-// Polls `condition` every 5 ms; false after `bound_ms` (a test failure, not a measurement).
-bool WaitFor(const std::function<bool()>& condition, int bound_ms = 20000) {
-  for (int waited = 0; waited < bound_ms; waited += 5) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return condition();
-}
+using testing::RawConnection;
+using testing::RequestHead;
+using testing::WaitFor;
 
 // A server of its own on a free loopback port (serving_server.h), with cpp-httplib clients.
 class TestServer : public testing::ServingServer {
@@ -56,62 +51,7 @@ class TestServer : public testing::ServingServer {
   }
 };
 
-// A plain TCP connection, for requests cpp-httplib's client cannot send half of.
-class RawConnection {
- public:
-  explicit RawConnection(int port) {
-    fd_ = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(static_cast<uint16_t>(port));
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    connected_ = connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-  }
-  ~RawConnection() { Close(); }
-  bool connected() const { return connected_; }
-  bool Send(const std::string& data) {
-    std::size_t sent = 0;
-    while (sent < data.size()) {
-      ssize_t n = send(fd_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
-      if (n <= 0) return false;
-      sent += static_cast<std::size_t>(n);
-    }
-    return true;
-  }
-  // Reads until `done(received)` holds or the peer closes; bounded by `bound_ms`.
-  std::string ReadUntil(const std::function<bool(const std::string&)>& done, int bound_ms = 20000) {
-    std::string received;
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(bound_ms);
-    while (!done(received) && std::chrono::steady_clock::now() < end) {
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, 50) <= 0) continue;
-      char buf[8192];
-      ssize_t n = recv(fd_, buf, sizeof buf, 0);
-      if (n <= 0) break;
-      received.append(buf, static_cast<std::size_t>(n));
-    }
-    return received;
-  }
-  std::string ReadToEnd() {
-    return ReadUntil([](const std::string&) { return false; });
-  }
-  void Close() {
-    if (fd_ >= 0) close(fd_);
-    fd_ = -1;
-  }
-
- private:
-  int fd_ = -1;
-  bool connected_ = false;
-};
-
 std::string PaperLine() { return Json::parse(testing::kPaperRequest).dump(); }
-
-std::string RequestHead(const std::string& method, const std::string& path, std::size_t length,
-                        const std::string& type = "application/json") {
-  return method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: " + type +
-         "\r\nContent-Length: " + std::to_string(length) + "\r\nConnection: close\r\n\r\n";
-}
 
 // The payload of a chunked body (RFC 9112 §7.1): the chunks' data joined, sizes and CRLFs gone.
 std::string Dechunk(const std::string& body) {
