@@ -2,6 +2,11 @@
 dob_add_test(server_handlers_test SOURCES handlers_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
 dob_add_test(server_http_test SOURCES http_test.cc
              LIBS dob::server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+# The door (server/http_routes.h) without sockets; the HTTP layer against slow, idle, malicious
+# and departing clients over 127.0.0.1 (server/http_server.h).
+dob_add_test(server_http_routes_test SOURCES http_routes_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
+dob_add_test(server_http_robustness_test SOURCES http_robustness_test.cc
+             LIBS dob::server nlohmann_json::nlohmann_json Threads::Threads)
 
 # The CLI: exit codes and stdout of the built dob-analyze (DESIGN.md §4 "CLI").
 add_test(NAME server_cli_test
