@@ -56,17 +56,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 include(cmake/DobHelpers.cmake)
+include(cmake/DobVersion.cmake)  # dob::version: DobVersion() (server/version.h) from project(VERSION)
 
 add_subdirectory(polynomial)
 add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(proto)
 add_subdirectory(server)
+target_link_libraries(dob_server PUBLIC dob::version)
 
 if(DOB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(tests/install)  # the one version
 endif()
 if(DOB_FUZZ)
   enable_testing()
