@@ -64,6 +64,7 @@ add_subdirectory(solvers)
 add_subdirectory(proto)
 add_subdirectory(server)
 target_link_libraries(dob_server PUBLIC dob::version)
+target_link_libraries(dob-analyze PRIVATE nlohmann_json::nlohmann_json)  # reads its problems' detail and pointer
 
 if(DOB_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,8 @@
 # CLI contract of dob-analyze --batch (server/analyze_main.cc, README "Batch"): one NDJSON line
 # per request line on stdout, in input order, exit 0 when the batch ran even if lines failed;
 # the problem JSON and exit 3 when the batch as a whole is over a limit; exit 2 for an
-# unreadable file. Usage: batch_cli_test.sh PATH/TO/dob-analyze REPO_ROOT
+# unreadable file; progress on stderr only on a terminal or with --progress, at most a few
+# reports a second, never on stdout. Usage: batch_cli_test.sh PATH/TO/dob-analyze REPO_ROOT
 set -u
 bin=$1
 root=$2
@@ -62,5 +63,55 @@ expect_problem "batch and family" 400
 : >"$tmp/empty.ndjson"
 run "empty batch" 0 --batch "$tmp/empty.ndjson"
 [ -z "$out" ] || fail "empty batch printed: ${out:0:200}"
+
+# 7. Progress. stderr not a terminal: none by default. --progress: a first and a final report on
+#    stderr, stdout byte for byte the same (but elapsed_ms).
+run "no progress off a terminal" 0 --batch "$tmp/mixed.ndjson"
+[ -s "$tmp/stderr" ] && fail "progress without a terminal or --progress: $(head -c 300 "$tmp/stderr")"
+plain=$(printf '%s\n' "$out" | strip)
+run "--progress" 0 --batch --progress "$tmp/mixed.ndjson"
+[ "$(printf '%s\n' "$out" | strip)" = "$plain" ] || fail "--progress changed stdout"
+grep -q '^dob-analyze: 0/4 lines (0 %)$' "$tmp/stderr" || fail "--progress: no first report: $(cat "$tmp/stderr")"
+tail -n 1 "$tmp/stderr" | grep -qE '^dob-analyze: 4 lines in [0-9.]+ s \([0-9.]+ lines/s\), 1 error$' ||
+  fail "--progress: final report: $(tail -n 1 "$tmp/stderr")"
+run "--no-progress wins" 0 --batch --progress --no-progress "$tmp/mixed.ndjson"
+[ -s "$tmp/stderr" ] && fail "--no-progress still reported: $(head -c 300 "$tmp/stderr")"
+
+# A study of about 2 s: 60 Edge-theorem lines (~30 ms each) among 1,000 fast ones.
+for i in $(seq 1000); do
+  if (( i % 17 == 0 )); then with_id "$i" "$affine"; else with_id "$i" "$paper"; fi
+done >"$tmp/study.ndjson"
+total=$(wc -l <"$tmp/study.ndjson")
+now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
+
+# 8. Off a terminal (--progress into a file) one report a second: lines done of the total, the
+#    rate and the time left; never more than one per second plus the first and the final.
+t0=$(now_ms)
+run_to "progress into a file" 0 "$tmp/study.out" --batch --batch-workers 1 --progress "$tmp/study.ndjson"
+seconds=$(( ($(now_ms) - t0 + 999) / 1000 ))
+reports=$(wc -l <"$tmp/stderr")
+(( reports <= seconds + 2 )) || fail "progress into a file: $reports reports in $seconds s"
+if (( seconds >= 2 )); then
+  grep -qE "^dob-analyze: [0-9]+/$total lines \([0-9]+ %\), [0-9.]+ lines/s, [0-9.]+ (s|min [0-9]+ s) left$" "$tmp/stderr" ||
+    fail "progress into a file: no report with the rate and time left: $(head -c 400 "$tmp/stderr")"
+fi
+[ "$(wc -l <"$tmp/study.out")" -eq "$total" ] || fail "progress into a file: stdout lost lines"
+grep -q 'lines' "$tmp/study.out" && fail "progress reached stdout"
+
+# 9. On a terminal (script(1) gives stderr a pseudo-terminal; stdout goes to a file): on by
+#    default, one line redrawn in place ("\r"), at most 4 times a second; --no-progress silences it.
+if command -v script >/dev/null; then
+  t0=$(now_ms)
+  script -qefc "'$bin' --batch '$tmp/study.ndjson' >'$tmp/tty.out'" "$tmp/tty.log" >/dev/null 2>&1 ||
+    fail "terminal batch: script or dob-analyze failed"
+  seconds=$(( ($(now_ms) - t0 + 999) / 1000 ))
+  redraws=$(tr -cd '\r' <"$tmp/tty.log" | wc -c)
+  (( redraws >= 2 && redraws <= 4 * seconds + 4 )) || fail "terminal: $redraws redraws in $seconds s"
+  grep -qaE "dob-analyze: $total lines in [0-9.]+ (s|min [0-9]+ s) \([0-9.]+ lines/s\), 0 errors" "$tmp/tty.log" ||
+    fail "terminal: no final report: $(tr '\r' '\n' <"$tmp/tty.log" | tail -n 3)"
+  [ "$(wc -l <"$tmp/tty.out")" -eq "$total" ] || fail "terminal: stdout lost lines"
+  script -qefc "'$bin' --batch --no-progress '$tmp/mixed.ndjson' >/dev/null" "$tmp/quiet.log" >/dev/null 2>&1
+  grep -qa 'lines' "$tmp/quiet.log" && fail "terminal: --no-progress still reported"
+fi
 
 finish

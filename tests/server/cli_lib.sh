@@ -1,5 +1,6 @@
-# Shared by the dob-analyze CLI tests: run a command and check its exit status and stdout.
-# Expects $bin (the dob-analyze binary); defines fail, run, expect_in, expect_problem, finish.
+# Shared by the dob-analyze CLI tests: run a command and check its exit status, stdout and stderr.
+# Expects $bin (the dob-analyze binary); defines fail, run, run_to, expect_in, expect_problem,
+# expect_stderr_line, finish. Every run leaves its stderr in $tmp/stderr.
 failures=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -17,6 +18,31 @@ run() {
   local rc=$?
   if [ "$rc" -ne "$want" ]; then
     fail "$name: exit $rc, want $want; stdout: ${out:0:300}; stderr: $(head -c 300 "$tmp/stderr")"
+  fi
+}
+
+# run_to NAME EXPECTED_EXIT TARGET [args...]: the same with stdout going to TARGET (a file,
+# /dev/full); $out is empty.
+run_to() {
+  local name=$1 want=$2 target=$3
+  shift 3
+  out=
+  "$bin" "$@" >"$target" 2>"$tmp/stderr"
+  local rc=$?
+  if [ "$rc" -ne "$want" ]; then
+    fail "$name: exit $rc, want $want; stderr: $(head -c 300 "$tmp/stderr")"
+  fi
+}
+
+# expect_stderr_line NAME NEEDLE: stderr is exactly one line, "dob-analyze: ...", containing
+# the fixed string NEEDLE.
+expect_stderr_line() {
+  local lines
+  lines=$(wc -l <"$tmp/stderr")
+  if [ "$lines" -ne 1 ] || ! grep -q '^dob-analyze: ' "$tmp/stderr"; then
+    fail "$1: stderr is not one 'dob-analyze: ' line: $(head -c 300 "$tmp/stderr")"
+  elif ! grep -qF -- "$2" "$tmp/stderr"; then
+    fail "$1: stderr lacks '$2': $(head -c 300 "$tmp/stderr")"
   fi
 }
 

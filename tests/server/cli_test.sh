@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# CLI contract of dob-analyze (DESIGN.md §4): the response JSON on stdout and exit 0 on an
-# answer; the problem JSON on stdout and exit 2 on invalid input, 3 on a limit.
+# CLI contract of dob-analyze (DESIGN.md §4, server/analyze_main.cc): the response JSON on stdout
+# and exit 0 on an answer; the problem JSON on stdout, one "dob-analyze: DETAIL (at POINTER)"
+# line on stderr and exit 2 on invalid input or bad usage, 3 on a limit, 1 when stdout cannot be
+# written; input read only up to its limit; --help in man's layout, --version.
 # Usage: cli_test.sh PATH/TO/dob-analyze REPO_ROOT
 set -u
 bin=$1
@@ -60,4 +62,109 @@ run "edge limit" 3 --max-edge-parameters 4 "$root/examples/paper-affine.json"
 expect_problem "edge limit" 422
 expect_in "edge limit" '"pointer":"/plant"'
 
+# 9. One human line on stderr for a problem, with the pointer; nothing on stderr for an answer.
+run "malformed: stderr" 2 "$tmp/malformed.json"
+expect_stderr_line "malformed: stderr" 'malformed JSON'
+cat >"$tmp/backwards.json" <<EOF
+{"plant": {"numerator": [1, 9], "denominator": [[8, 0.2], [3, 15], [12, 32]]},
+ "nominal": {"numerator": [1, 9], "denominator": [1, 8, 20]},
+ "controller": {"pid": {"kp": 10, "ki": 30, "kd": 0.5}}}
+EOF
+run "backwards interval" 2 "$tmp/backwards.json"
+expect_problem "backwards interval" 400
+expect_stderr_line "backwards interval" 'exceeds its maximum 1/5 (at /plant/denominator/0)'
+run "answer: quiet stderr" 0 "$root/examples/paper-interval.json"
+[ -s "$tmp/stderr" ] && fail "an answer wrote to stderr: $(head -c 300 "$tmp/stderr")"
+
+# 10. Usage: a second FILE or an unknown option is exit 2 with a problem and one stderr line;
+#     after "--" a name starting with "-" is a FILE; --pretty does not apply to --batch.
+run "second FILE" 2 "$root/examples/paper-interval.json" "$root/examples/paper-affine.json"
+expect_problem "second FILE" 400
+expect_stderr_line "second FILE" 'one FILE at most'
+run "unknown option: stderr" 2 --frobnicate "$root/examples/paper-interval.json"
+expect_stderr_line "unknown option: stderr" 'unknown option "--frobnicate"'
+cp "$root/examples/paper-interval.json" "$tmp/-dash.json"
+run "FILE after --" 0 -- "$tmp/-dash.json"
+expect_in "FILE after --" '24.01732303617'
+run "two FILEs after --" 2 -- "$tmp/-dash.json" "$tmp/-dash.json"
+expect_stderr_line "two FILEs after --" 'one FILE at most'
+run "--pretty with --batch" 2 --pretty --batch "$root/examples/paper-interval.json"
+expect_problem "--pretty with --batch" 400
+run "bad limit value" 2 --max-degree many "$root/examples/paper-interval.json"
+expect_stderr_line "bad limit value" '--max-degree must be an integer'
+
+# 11. --version: the one version (server/version.h); --help: man's sections, every flag listed.
+run "version" 0 --version
+[[ "$out" =~ ^dob-analyze\ \(dob-robust\)\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "version: '$out'"
+run "help" 0 --help
+for section in NAME SYNOPSIS DESCRIPTION OPTIONS 'EXIT STATUS' EXAMPLES; do
+  grep -qx "$section" <<<"$out" || fail "help: no section $section"
+done
+for flag in --pretty --family --batch --progress --no-progress --help --version --max-body-bytes \
+            --max-batch-bytes --max-batch-lines --batch-workers --deadline-ms; do
+  grep -qF -- "$flag" <<<"$out" || fail "help: no $flag"
+done
+
+# Three inputs, one per mode: a g-lower request, a family, a batch of one line.
+tr -d '\n' <"$root/examples/paper-interval.json" >"$tmp/one.ndjson"
+echo >>"$tmp/one.ndjson"
+modes=("" --family --batch)
+inputs=("$root/examples/paper-interval.json" "$root/examples/family.json" "$tmp/one.ndjson")
+
+# 12. A directory or an unreadable file (even for root: /proc/self/mem fails with EIO) is a
+#     "cannot read" problem and exit 2, in every mode, as FILE and on stdin.
+for mode in "${modes[@]}"; do
+  name="directory ${mode:-(g-lower)}"
+  run "$name" 2 ${mode:+"$mode"} "$tmp"
+  expect_problem "$name" 400
+  expect_stderr_line "$name" "cannot read \"$tmp\": Is a directory"
+  run "$name on stdin" 2 ${mode:+"$mode"} - <"$tmp"
+  expect_stderr_line "$name on stdin" 'cannot read standard input: Is a directory'
+  run "unreadable ${mode:-(g-lower)}" 2 ${mode:+"$mode"} /proc/self/mem
+  expect_stderr_line "unreadable ${mode:-(g-lower)}" 'cannot read "/proc/self/mem"'
+  run "missing ${mode:-(g-lower)}" 2 ${mode:+"$mode"} "$tmp/none.json"
+  expect_stderr_line "missing ${mode:-(g-lower)}" 'No such file or directory'
+done
+
+# 13. Write failures are exit 1 in every mode: a full disk (/dev/full; a problem answer too, and
+#     --help, --version) and a closed stdout.
+for i in "${!modes[@]}"; do
+  mode=${modes[$i]}
+  name="/dev/full ${mode:-(g-lower)}"
+  run_to "$name" 1 /dev/full ${mode:+"$mode"} "${inputs[$i]}"
+  expect_stderr_line "$name" 'cannot write standard output: No space left on device'
+  "$bin" ${mode:+"$mode"} "${inputs[$i]}" >&- 2>"$tmp/stderr"
+  rc=$?
+  [ "$rc" -eq 1 ] || fail "closed stdout ${mode:-(g-lower)}: exit $rc, want 1"
+  expect_stderr_line "closed stdout ${mode:-(g-lower)}" 'cannot write standard output: Bad file descriptor'
+done
+run_to "/dev/full problem" 1 /dev/full "$tmp/malformed.json"
+run_to "/dev/full help" 1 /dev/full --help
+run_to "/dev/full version" 1 /dev/full --version
+cat "$tmp/one.ndjson" "$tmp/one.ndjson" >"$tmp/two.ndjson"
+run_to "/dev/full batch refusal" 1 /dev/full --batch --max-batch-lines 1 "$tmp/two.ndjson"
+
+# 14. Input is read only up to its limit + 1 byte, whatever arrives: /dev/zero is a 413 and exit 3
+#     at once in every mode (it used to be read without end), with memory bounded by the limit.
+for mode in "${modes[@]}"; do
+  name="/dev/zero ${mode:-(g-lower)}"
+  out=$(timeout 20 "$bin" ${mode:+"$mode"} --max-batch-bytes 1000000 - </dev/zero 2>"$tmp/stderr")
+  rc=$?
+  [ "$rc" -eq 3 ] || fail "$name: exit $rc, want 3 (124: still reading after 20 s)"
+  expect_problem "$name" 413
+  expect_stderr_line "$name" 'the limit is'
+done
+if [ -x /usr/bin/time ]; then
+  # Peak memory (KiB) of reading /dev/zero: the program's own (about 12 MiB; more under the
+  # sanitizers) plus the limit, as the buffer is one mapping of limit + 1 bytes — not a buffer
+  # regrown by doubling (twice to three times the limit) nor one without end.
+  peak() { /usr/bin/time -f %M -o "$tmp/rss" timeout 20 "$bin" "$@" - </dev/zero >/dev/null 2>&1; tail -n 1 "$tmp/rss"; }
+  base=$(peak --max-body-bytes 64)
+  small=$(peak --max-body-bytes 16777216)
+  big=$(peak --batch --max-batch-bytes 67108864)
+  (( small - base > 14000 && small - base < 16384 + 8192 )) ||
+    fail "/dev/zero g-lower: peak RSS $base KiB + $((small - base)) KiB for a 16 MiB limit"
+  (( big - base > 58000 && big - base < 65536 + 16384 )) ||
+    fail "/dev/zero batch: peak RSS $base KiB + $((big - base)) KiB for a 64 MiB limit"
+fi
 finish
