@@ -65,12 +65,13 @@ add_subdirectory(proto)
 add_subdirectory(server)
 target_link_libraries(dob_server PUBLIC dob::version)
 target_link_libraries(dob-analyze PRIVATE nlohmann_json::nlohmann_json)  # reads its problems' detail and pointer
+include(cmake/DobInstall.cmake)  # man pages from --help; install(): bin, share/man/man1, share/dob-robust/examples
 
 if(DOB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
-  add_subdirectory(tests/install)  # the one version
+  add_subdirectory(tests/install)  # the version, the install tree, the README's scale-out recipes
 endif()
 if(DOB_FUZZ)
   enable_testing()
