@@ -608,6 +608,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     b.head.version(head_.version);
     b.head.result(http::status::ok);
     b.head.set(http::field::content_type, kNdjsonContentType);
+    b.head.set("X-Accel-Buffering", "no");  // a proxy (nginx) passes the lines on as they come
     AddCommonHeaders(b.head);
     b.head.chunked(true);
     b.head.keep_alive(!ShouldClose(false));
