@@ -26,7 +26,6 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 # tcmalloc (gperftools): the exact engine allocates many small GMP numbers; tcmalloc serves them
 # about 20-25% faster than glibc's malloc (README "Benchmarks"). Linked into the binaries only.
@@ -67,9 +66,13 @@ target_link_libraries(dob_server PUBLIC dob::version)
 target_link_libraries(dob-analyze PRIVATE nlohmann_json::nlohmann_json)  # reads its problems' detail and pointer
 include(cmake/DobInstall.cmake)  # man pages from --help; install(): bin, share/man/man1, share/dob-robust/examples
 
+# Test-only packages are looked for only when the tests are built, so that a serving build
+# (scripts/serve.sh: -DDOB_BUILD_TESTS=OFF -DDOB_BUILD_BENCHMARKS=OFF) configures without them;
+# Google Benchmark is found in tests/benchmarks, with DOB_BUILD_BENCHMARKS.
 if(DOB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # the HTTP tests' client
   add_subdirectory(tests)
   add_subdirectory(tests/install)  # the version, the install tree, the README's scale-out recipes
 endif()

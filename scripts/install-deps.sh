@@ -1,15 +1,39 @@
 #!/usr/bin/env bash
-# Installs the Debian bookworm packages dob-robust needs, only those missing.
-# Non-interactive; uses sudo when not root. Usage: scripts/install-deps.sh [--with-load]
+# Installs the Debian bookworm packages dob-robust needs, only those missing. Non-interactive;
+# uses sudo when not root.
+# Usage: scripts/install-deps.sh [--serve] [--with-load]
+#   --serve      only what building and serving need (scripts/serve.sh: a Release build without
+#                tests, -DDOB_BUILD_TESTS=OFF -DDOB_BUILD_BENCHMARKS=OFF)
+#   (default)    that and everything the tests use (scripts/test.sh)
+#   --with-load  also wrk, for the HTTP load test (tests/load)
 set -euo pipefail
-packages=(build-essential cmake pkg-config libboost-dev libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
-          libnlopt-cxx-dev coinor-libipopt-dev libcpp-httplib-dev nlohmann-json3-dev libgtest-dev
-          libbenchmark-dev libgoogle-perftools-dev curl
-          chromium fonts-dejavu-core pngquant)  # the dashboard test (tests/dashboard): browser, font, PNG size
-# scripts/fuzz.sh: clang 19 (bookworm main) with libFuzzer and the sanitizer runtimes, and its
-# llvm-symbolizer for readable reports (scripts/sanitize.sh uses g++ and its libasan/libubsan).
-packages+=(clang-19 libclang-rt-19-dev llvm-19)
-if [[ "${1:-}" == "--with-load" ]]; then packages+=(wrk); fi
+serve_only=0
+load=0
+for arg in "$@"; do
+  case "$arg" in
+    --serve) serve_only=1 ;;
+    --with-load) load=1 ;;
+    *) echo "usage: scripts/install-deps.sh [--serve] [--with-load]" >&2; exit 2 ;;
+  esac
+done
+
+# Building and serving: the compiler and build tools, the libraries the binaries link (Boost,
+# CGAL with GMP/MPFR/MPFI, Eigen, NLopt, Ipopt, nlohmann-json, tcmalloc) and curl for the
+# README's first example.
+serve=(build-essential cmake pkg-config libboost-dev libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
+       libnlopt-cxx-dev coinor-libipopt-dev nlohmann-json3-dev libgoogle-perftools-dev curl)
+# The tests: GoogleTest and Google Benchmark; cpp-httplib, the HTTP tests' client (the server
+# itself is Boost.Beast, in libboost-dev); the dashboard test (tests/dashboard: browser, font,
+# PNG size); scripts/fuzz.sh (clang 19 with libFuzzer and the sanitizer runtimes, and its
+# llvm-symbolizer; scripts/sanitize.sh uses g++'s libasan/libubsan); the README's scale-out
+# recipes (GNU parallel, tests/install); the reverse-proxy test (nginx-light, openssl); the
+# install test's man page rendering (man-db) and peak-memory measurement (time).
+tests=(libgtest-dev libbenchmark-dev libcpp-httplib-dev chromium fonts-dejavu-core pngquant clang-19 libclang-rt-19-dev llvm-19
+       parallel nginx-light openssl man-db time)
+
+packages=("${serve[@]}")
+if (( serve_only == 0 )); then packages+=("${tests[@]}"); fi
+if (( load == 1 )); then packages+=(wrk); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
