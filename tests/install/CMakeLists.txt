@@ -1,8 +1,10 @@
-# tests/install — the one version and the install tree.
+# tests/install — the one version, the install tree and the README's scale-out recipes.
 #   version_test          DobVersion() (server/version.h) is CMake's project(VERSION) and the
 #                         info.version of the OpenAPI document the server sends
 #   install_test          cmake --install into a temporary prefix: the tree, the installed
 #                         binaries on an installed example, --version, the man pages rendered
+#   readme_recipes_test   the README's "Install" and "Running a big study" commands, extracted
+#                         from README.md and run as written on a generated 3,000-line study
 dob_add_test(version_test SOURCES version_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
 target_compile_definitions(version_test PRIVATE DOB_PROJECT_VERSION="${PROJECT_VERSION}")
 
@@ -10,3 +12,7 @@ add_test(NAME install_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
 set_tests_properties(install_test PROPERTIES TIMEOUT 120)
+add_test(NAME readme_recipes_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_recipes_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_recipes_test PROPERTIES TIMEOUT 300)
