@@ -104,6 +104,18 @@ for flag in --pretty --family --batch --progress --no-progress --help --version 
             --max-batch-bytes --max-batch-lines --batch-workers --deadline-ms; do
   grep -qF -- "$flag" <<<"$out" || fail "help: no $flag"
 done
+# The EXAMPLES' commands (the verbatim lines, 14 columns in) run as written, with dob-analyze on
+# the PATH, the examples at hand and a small study with one bad line (so grep -c finds one).
+mkdir -p "$tmp/examples-run/bin"
+ln -s "$(realpath "$bin")" "$tmp/examples-run/bin/dob-analyze"
+ln -s "$root/examples" "$tmp/examples-run/examples"
+{ tr -d '\n' <"$root/examples/paper-interval.json"; printf '\n{"plant": 1}\n'; } >"$tmp/examples-run/study.ndjson"
+examples=$(sed -n '/^EXAMPLES$/,/^[A-Z]/p' <<<"$out" | sed -n 's/^              //p')
+[ -n "$examples" ] || fail "help: no example commands"
+if ! command -v parallel >/dev/null; then examples=$(sed '/^parallel/,$d' <<<"$examples"); fi
+if ! (cd "$tmp/examples-run" && PATH="$tmp/examples-run/bin:$PATH" bash -e -c "$examples") >"$tmp/examples.out" 2>&1; then
+  fail "help: the EXAMPLES do not run: $(tail -c 300 "$tmp/examples.out")"
+fi
 
 # Three inputs, one per mode: a g-lower request, a family, a batch of one line.
 tr -d '\n' <"$root/examples/paper-interval.json" >"$tmp/one.ndjson"
