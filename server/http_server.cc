@@ -228,20 +228,29 @@ class Connection : public std::enable_shared_from_this<Connection> {
     ++shared_.by_state[static_cast<int>(state_)];
   }
 
-  // --- timers: one per connection, re-armed per phase; a stale expiry is told by generation ---
+  // --- timers: one per connection, lazily re-armed ---
+  // Each phase sets its own deadline. The timer is reset only when the new deadline comes before
+  // the pending wait's expiry; a wait that fires early re-arms for the phase's deadline, and a
+  // cancelled phase just leaves the wait to find nothing to do. Phases mostly move deadlines
+  // later (idle 5 s → header 10 s → write 10 s), so a request costs one timer reset, not four
+  // resets and cancellations.
   void ArmTimer(Clock::time_point at, Phase phase) {
     phase_ = phase;
+    phase_deadline_ = at;
+    if (timer_waiting_ && timer_expiry_ <= at) return;
+    timer_waiting_ = true;
+    timer_expiry_ = at;
     const unsigned generation = ++timer_generation_;
-    timer_.expires_at(at);
+    timer_.expires_at(at);  // a pending wait completes with operation_aborted, its generation stale
     timer_.async_wait([self = shared_from_this(), generation](const error_code& ec) {
-      if (!ec && generation == self->timer_generation_) self->OnTimer();
+      if (generation != self->timer_generation_) return;
+      self->timer_waiting_ = false;
+      if (ec || self->closed_ || self->phase_ == Phase::kNone) return;
+      if (Clock::now() < self->phase_deadline_) return self->ArmTimer(self->phase_deadline_, self->phase_);
+      self->OnTimer();
     });
   }
-  void CancelTimer() {
-    phase_ = Phase::kNone;
-    ++timer_generation_;
-    timer_.cancel();
-  }
+  void CancelTimer() { phase_ = Phase::kNone; }
   void OnTimer() {
     if (closed_) return;
     const Phase phase = phase_;
@@ -331,6 +340,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     request_id_.clear();
     bytes_in_ = 0;
     reserved_ = 0;
+    status_ = 0;
     cancelled_.reset();
     parser_.emplace(static_cast<std::size_t>(ops().max_header_bytes), ops().max_header_fields);
     EnterState(ConnectionState::kReading);
@@ -363,7 +373,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
   // The head is complete: the door, admission, the body's reservation. False when answered.
   bool OnHead() {
-    head_ = parser_->head();
+    head_ = std::move(parser_->head());
     request_id_ = SanitizeRequestId(head_.request_id);
     if (request_id_.empty()) request_id_ = NewRequestId();
     route_label_ = RouteLabel(head_.path());
@@ -614,6 +624,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     b.head.keep_alive(!ShouldClose(false));
     b.serializer.emplace(b.head);
     b.writing = true;
+    status_ = 200;
     EnterState(ConnectionState::kWriting);
     ArmTimer(Clock::now() + Ms(ops().write_timeout_ms), Phase::kWrite);
     http::async_write_header(socket_, *b.serializer, [self = shared_from_this()](const error_code& ec, std::size_t) {
@@ -796,10 +807,13 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void Close() {
     if (closed_) return;
     closed_ = true;
-    if (request_active_) FinishRequest(peer_gone_ ? 499 : 0, 0);
+    // A request cut off: 499 when its client left or nothing was answered yet, else the status
+    // of the answer whose writing failed.
+    if (request_active_) FinishRequest(peer_gone_ || status_ == 0 ? 499 : status_, 0);
     if (cancelled_) cancelled_->store(true);
     if (fan_) fan_->stopped = true;
     CancelTimer();
+    timer_.cancel();  // the pending wait holds this connection: let it go now
     error_code ignored;
     socket_.close(ignored);
     if (state_counted_) --shared_.by_state[static_cast<int>(state_)];
@@ -822,6 +836,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   ConnectionState state_ = ConnectionState::kIdle;
   bool state_counted_ = false;
   Phase phase_ = Phase::kNone;
+  Clock::time_point phase_deadline_, timer_expiry_;
+  bool timer_waiting_ = false;
   unsigned timer_generation_ = 0;
   bool read_pending_ = false, read_closed_ = false, closed_ = false, lingering_ = false;
   bool peer_gone_ = false, close_after_ = false;

@@ -247,8 +247,8 @@ std::string_view RouteLabel(std::string_view path) {
 
 void ServiceMetrics::RecordRequest(std::string_view route, int status, double seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ++requests_[{std::string(route), status}];
-  Histogram& h = durations_[std::string(route)];
+  ++requests_[{route, status}];
+  Histogram& h = durations_[route];
   for (std::size_t b = 0; b < kDurationBuckets.size(); ++b) {
     if (seconds <= kDurationBuckets[b]) {
       ++h.buckets[b];

@@ -141,6 +141,7 @@ struct ServiceGauges {
 // bounded: routes × statuses seen, each a fixed-size histogram.
 class ServiceMetrics {
  public:
+  // `route` must outlive the metrics: a RouteLabel() result or a string literal.
   void RecordRequest(std::string_view route, int status, double seconds);
   void AddBatchLines(std::size_t results, std::size_t errors, std::size_t skipped);
   // The exposition text (HELP/TYPE lines, every series).
@@ -153,8 +154,10 @@ class ServiceMetrics {
     double sum = 0;
   };
   mutable std::mutex mutex_;
-  std::map<std::pair<std::string, int>, std::uint64_t> requests_;
-  std::map<std::string, Histogram> durations_;
+  // Keyed by the route label's own storage (RouteLabel's views into kRoutes, or literals), so
+  // that counting a request allocates nothing.
+  std::map<std::pair<std::string_view, int>, std::uint64_t> requests_;
+  std::map<std::string_view, Histogram> durations_;
   std::uint64_t batch_results_ = 0, batch_errors_ = 0, batch_skipped_ = 0;
 };
 

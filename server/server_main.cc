@@ -6,12 +6,21 @@
 #include <iostream>
 #include <pthread.h>
 #include <chrono>
+#include <string_view>
 #include <thread>
 
 #include "server/config_flags.h"
 #include "server/http_server.h"
+#include "server/version.h"
 
 int main(int argc, char** argv) {
+  // --version before anything else reads flags or the environment (server/version.h).
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--version") {
+      std::cout << "dob-server (dob-robust) " << dob::DobVersion() << std::endl;
+      return std::cout ? 0 : 1;
+    }
+  }
   std::vector<std::string> args(argv + 1, argv + argc);
   dob::HttpServerOptions options;
   if (const char* t = std::getenv("DOB_THREADS")) options.threads = std::atoi(t);
@@ -38,7 +47,8 @@ int main(int argc, char** argv) {
       std::cout << "usage: dob-server [--host H] [--port P] [--threads N] [--quiet] [limits]\n"
                    "  --host H              address to listen on (default 127.0.0.1, env DOB_HOST)\n"
                    "  --port P              port (default 8080, env DOB_PORT; 0 picks a free one)\n"
-                   "  --threads N           worker threads = connections served at once (default 8, env DOB_THREADS)\n"
+                   "  --threads N           analysis worker threads (default 4, env DOB_THREADS); connections are\n"
+                   "                        served by --io-threads I/O threads and cost no worker while idle\n"
                    "  --quiet               no access log\n"
                 << dob::LimitFlagsHelp() << dob::OperationsFlagsHelp();
       return 0;
@@ -82,8 +92,9 @@ int main(int argc, char** argv) {
   });
   stopper.detach();
   std::cerr << "dob-server listening on http://" << host << ":" << *bound << " (" << options.threads
-            << " threads); try: curl -d @examples/paper-interval.json http://" << host << ":" << *bound
-            << "/v1/g-lower" << std::endl;
+            << " workers, " << options.operations.io_threads << " I/O thread"
+            << (options.operations.io_threads == 1 ? "" : "s") << "); try: curl --json @examples/paper-interval.json http://"
+            << host << ":" << *bound << "/v1/g-lower" << std::endl;
   bool ok = server.Serve();
   std::cerr << "dob-server stopped" << std::endl;
   return ok ? 0 : 1;
