@@ -209,6 +209,41 @@ TEST_F(HttpServerTest, ConcurrentClients) {
   for (int t = 0; t < kThreads; ++t) EXPECT_EQ(first_error[static_cast<std::size_t>(t)], "") << "thread " << t;
 }
 
+// With several I/O threads (each connection on a strand of its own) and 8 clients at once, mixing
+// analyses, probes and refusals on kept connections: every answer is right.
+TEST(HttpServerIoThreadsTest, SeveralIoThreadsServeConcurrentClients) {
+  HttpServerOptions options;
+  options.threads = 3;
+  options.access_log = false;
+  options.operations.io_threads = 3;
+  HttpServer server(options);
+  StatusOr<int> port = server.Bind("127.0.0.1", 0);
+  ASSERT_TRUE(port.ok()) << port.status().message();
+  std::thread serving([&] { server.Serve(); });
+  ASSERT_TRUE(server.WaitUntilRunning(5000));
+  std::atomic<int> good{0};
+  std::vector<std::thread> clients;
+  for (int t = 0; t < 8; ++t) {
+    clients.emplace_back([&] {
+      httplib::Client c("127.0.0.1", *port);
+      c.set_read_timeout(30);
+      for (int i = 0; i < 15; ++i) {
+        auto answer = c.Post("/v1/g-lower", testing::kPaperRequest, "application/json");
+        auto health = c.Get("/healthz");
+        auto missing = c.Get("/nowhere");
+        if (answer && answer->status == 200 && answer->body.find("\"g_lower\":24.0173230361747") != std::string::npos &&
+            health && health->status == 200 && missing && missing->status == 404) {
+          ++good;
+        }
+      }
+    });
+  }
+  for (auto& c : clients) c.join();
+  EXPECT_EQ(good.load(), 8 * 15);
+  server.Stop();
+  serving.join();
+}
+
 // Bind on a port another server holds fails with a Status: two servers must not silently share
 // (and split the connections of) one port.
 TEST(HttpServerBindTest, BusyPortFails) {
