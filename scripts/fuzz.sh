@@ -17,7 +17,7 @@ root=$PWD
 seconds=${1:-45}
 shift || true
 harnesses=("$@")
-if (( ${#harnesses[@]} == 0 )); then harnesses=(fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle); fi
+if (( ${#harnesses[@]} == 0 )); then harnesses=(fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle fuzz_http_bytes); fi
 build=${DOB_FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${DOB_JOBS:-2}
 timeout=${DOB_FUZZ_TIMEOUT:-20}

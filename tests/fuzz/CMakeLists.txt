@@ -6,6 +6,9 @@
 #                        byte picks, under small limits
 #   fuzz_handle          HandleGLower + HandleFamily (server/) with a small ServiceConfig:
 #                        status and JSON invariants of every reply
+#   fuzz_http_bytes      raw request bytes on one connection (pipelined, split into reads as the
+#                        first byte picks) through the server's RequestParser, the door
+#                        (CheckRequestHead) and the handlers, as Connection::Parse() drives them
 # Small limits and the invariants live in fuzz_common.h; seeds in corpus/<harness>/, JSON tokens
 # and field names in dob.dict.
 #
@@ -17,7 +20,7 @@
 # - otherwise (added by tests/CMakeLists.txt, any compiler): `<harness>_replay` links
 #   replay_main.cc instead and CTest `<harness>_replay` replays the committed seeds — a
 #   regression test in the Release build and, under scripts/sanitize.sh, with ASan/UBSan.
-set(DOB_FUZZ_HARNESSES fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle)
+set(DOB_FUZZ_HARNESSES fuzz_decode_g_lower fuzz_decode_family fuzz_decode_batch_sweep fuzz_handle fuzz_http_bytes)
 foreach(h IN LISTS DOB_FUZZ_HARNESSES)
   if(DOB_FUZZ)
     set(target ${h})
@@ -32,5 +35,8 @@ foreach(h IN LISTS DOB_FUZZ_HARNESSES)
     add_test(NAME ${test} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
   endif()
   target_link_libraries(${target} PRIVATE dob::server nlohmann_json::nlohmann_json)
+  if(h STREQUAL "fuzz_http_bytes")
+    target_link_libraries(${target} PRIVATE Boost::headers)  # Beast: server/detail/request_parser.h
+  endif()
   set_tests_properties(${test} PROPERTIES TIMEOUT 300)
 endforeach()
