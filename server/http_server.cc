@@ -40,7 +40,7 @@
 #include "server/sweep_handler.h"
 
 // gperftools' tcmalloc (linked into the binaries, not the tests) keeps freed pages; this returns
-// them to the system after a large body. Weak: absent with glibc's malloc, which malloc_trim serves.
+// them to the system after a large body. Weak: absent with glibc's malloc (see UseMmapForLargeBodies).
 extern "C" void MallocExtension_ReleaseFreeMemory(void) __attribute__((weak));
 
 namespace dob {
@@ -63,13 +63,14 @@ constexpr auto kRefusedLingerTime = std::chrono::milliseconds(200);
 void ReleaseLargeBody(std::string& body) {
   const bool large = body.capacity() > kLargeBody;
   std::string().swap(body);
-  if (!large) return;
-  if (MallocExtension_ReleaseFreeMemory) {
-    MallocExtension_ReleaseFreeMemory();
-  } else {
-    malloc_trim(0);
-  }
+  if (large && MallocExtension_ReleaseFreeMemory) MallocExtension_ReleaseFreeMemory();
 }
+
+// glibc's malloc raises its mmap threshold to the size of each mmapped block freed (up to 32 MiB),
+// so a second large body would come from an arena and stay resident after free (malloc_trim
+// does not shrink a thread arena's top). A fixed threshold keeps every large body mmapped, so
+// freeing it unmaps it. (tcmalloc ignores mallopt.)
+void UseMmapForLargeBodies() { mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargeBody)); }
 
 std::string JsonEscape(std::string_view s) {
   std::string out;
@@ -809,7 +810,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     closed_ = true;
     // A request cut off: 499 when its client left or nothing was answered yet, else the status
     // of the answer whose writing failed.
-    if (request_active_) FinishRequest(peer_gone_ || status_ == 0 ? 499 : status_, 0);
+    if (request_active_) FinishRequest(peer_gone_ || status_ == 0 ? 499 : status_, batch_ ? batch_->bytes_out : 0);
     if (cancelled_) cancelled_->store(true);
     if (fan_) fan_->stopped = true;
     CancelTimer();
@@ -913,6 +914,7 @@ StatusOr<int> HttpServer::Bind(const std::string& host, int port) {
   }
   s.door.service = &s.options.service;
   s.door.operations = &s.options.operations;
+  UseMmapForLargeBodies();
   // Every connection is a descriptor: take what the hard limit allows, and keep the connection
   // cap below it (with room for the listener, logs and libraries).
   rlimit limit{};

@@ -316,7 +316,7 @@ std::string ServiceMetrics::RenderPrometheus(const ServiceGauges& g) const {
   }
   single("dob_body_bytes_reserved", "gauge", "Request body bytes held now, across connections.", g.body_bytes_reserved);
   single("dob_body_budget_bytes", "gauge", "The limit of request body bytes held at once (--body-budget-bytes).", g.body_budget_bytes);
-  out += "# HELP dob_batch_lines_total Lines of POST /v1/batch, by outcome (skipped: the client left first).\n";
+  out += "# HELP dob_batch_lines_total Lines of POST /v1/batch, by outcome (skipped: the client left or stopped reading first).\n";
   out += "# TYPE dob_batch_lines_total counter\n";
   out += "dob_batch_lines_total{outcome=\"result\"} " + std::to_string(batch_results_) + "\n";
   out += "dob_batch_lines_total{outcome=\"error\"} " + std::to_string(batch_errors_) + "\n";

@@ -235,6 +235,26 @@ TEST(HeaderLimits, FieldCountAndBytes) {
   EXPECT_NE(BodyOf(big).find("--max-header-bytes"), std::string::npos);
 }
 
+// A large body's memory goes back to the system once its request is done: after three 24 MiB
+// batches (blank lines: nothing to analyse) the resident set is about where it started.
+TEST(HeaderLimits, LargeBodiesAreReleasedAfterUse) {
+  HttpServerOptions options = Options();
+  options.service.batch.max_bytes = 32u << 20;
+  testing::ServingServer server(options);
+  EXPECT_TRUE(IsPaperAnswer(Exchange(server.port(), PostPaper())));
+  const long before = ResidentKiB();
+  for (int i = 0; i < 3; ++i) {
+    RawConnection c(server.port());
+    const std::size_t size = 24u << 20;
+    ASSERT_TRUE(c.Send(RequestHead("POST", "/v1/batch", size, "application/x-ndjson")));
+    const std::string chunk(1 << 20, '\n');  // the test's own memory stays small
+    for (std::size_t sent = 0; sent < size; sent += chunk.size()) ASSERT_TRUE(c.Send(chunk));
+    ASSERT_EQ(StatusOf(c.ReadToEnd()), 200);
+  }
+  ASSERT_TRUE(WaitFor([&] { return server.server().Stats().body_bytes_reserved == 0; }));
+  EXPECT_LT(ResidentKiB() - before, 12 * 1024) << "RSS grew by more than 12 MiB after 72 MiB of bodies";
+}
+
 // --- keep-alive and pipelining ---
 
 // Three requests in one write, an analysis in the middle: three answers, in order, on the one
