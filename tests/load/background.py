@@ -28,7 +28,11 @@
 #   background.py: window_ms=… idle=… idle_reopened=… … probe_p99_us=… cpu_ms=…
 # and "background.py: first error: …" when there was one, and exits 0 (1 when set-up failed).
 # With --ready-file F it writes F once every connection has been opened the first time. Times
-# include this process's own wait for the client CPU, which it shares with wrk.
+# include this process's own wait for the client CPU, which it shares with wrk, and its handling
+# of the other connections: the idle connections are opened together, so the server closes them
+# together every idle timeout (a burst of N closes and N accepts, a harsher case than scattered
+# clients), and a slowloris answer read during such a burst is timed late by it (tens of ms at
+# 200 idle connections). run_load.sh therefore runs the probe in a process of its own.
 import argparse
 import errno
 import heapq

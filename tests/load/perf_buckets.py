@@ -12,9 +12,16 @@
 # start_thread, clone, clone3): a truncated stack (dwarf: deeper than the copied stack; frame
 # pointers: a library built without them) may hide a HandleGLower beneath it, so the HTTP-layer
 # and kernel figures are also given for complete stacks only, and the handler's share among the
-# complete ones. Python 3 standard library only.
+# complete ones; incomplete HTTP-layer stacks topped by GMP or MPFR (which only the handler
+# calls; unwinding often stops in GMP's assembly routines) are counted apart. Also printed: the
+# top symbols (self time) of the HTTP-layer and kernel buckets, the dob:: functions of the
+# HTTP-layer bucket inclusive, the kernel bucket by the user-space function that entered it, and
+# (--main-tid) the main thread's figures apart from the other threads'. On a paravirtualised VM
+# most kernel samples land on the interrupt-enable function (pvm_irq_enable: the timer's
+# interrupt waits for it), so the kernel's callers say more than its symbols. Python 3 standard
+# library only.
 #
-# Usage: perf script ... | perf_buckets.py --requests N [--top 15] [--cpu-us-per-request X]
+# Usage: perf script ... | perf_buckets.py --requests N [--top 15] [--cpu-us-per-request X] [--main-tid T]
 import argparse
 import collections
 import re
@@ -82,6 +89,8 @@ def main():
     self_sym = {"HTTP layer": collections.Counter(), "kernel": collections.Counter()}
     self_incomplete = {"HTTP layer": collections.Counter(), "kernel": collections.Counter()}
     by_role = collections.Counter()         # (role, bucket) → ns
+    inclusive = collections.Counter()       # dob:: functions in the HTTP layer's stacks, once per sample
+    numeric_incomplete = 0                  # HTTP-layer ns: incomplete stacks topped by GMP/MPFR
     kernel_entry = collections.Counter()    # the first user frame under a kernel top (the syscall's caller)
     by_comm = collections.Counter()
     roots = collections.Counter()
@@ -120,6 +129,14 @@ def main():
             self_sym[bucket][key] += period
             if not is_complete:
                 self_incomplete[bucket][key] += period
+                if bucket == "HTTP layer" and ("libgmp" in dso or "libmpfr" in dso):
+                    numeric_incomplete += period
+        if bucket == "HTTP layer":
+            seen = set()
+            for _, fsym, fdso in frames:
+                if fsym.startswith("dob::") and fsym not in seen and not fsym.startswith("dob::HttpServer::Serve"):
+                    seen.add(fsym)
+                    inclusive[short(fsym)] += period
 
     if n == 0:
         sys.exit("perf_buckets.py: no samples")
@@ -143,6 +160,10 @@ def main():
         print(f"(among complete stacks: handler {complete_ns['handler'] * 100 / c_all:.1f}%, HTTP layer "
               f"{complete_ns['HTTP layer'] * 100 / c_all:.1f}%, kernel {complete_ns['kernel'] * 100 / c_all:.1f}%; "
               f"an incomplete stack may hide a HandleGLower, so the HTTP layer's figure over all samples is an upper bound)")
+    if numeric_incomplete:
+        print(f"(of the HTTP layer's {us(total['HTTP layer']):.1f} us, {us(numeric_incomplete):.1f} are incomplete stacks topped by "
+              f"GMP or MPFR, which the HTTP layer never calls — almost surely the handler's: without them "
+              f"{us(total['HTTP layer'] - numeric_incomplete):.1f} us)")
     for bucket in ("HTTP layer", "kernel"):
         print()
         print(f"top {args.top} symbols of the {bucket} bucket (self time: us per request, share of the bucket, "
@@ -150,6 +171,10 @@ def main():
         for sym, ns in self_sym[bucket].most_common(args.top):
             print(f"  {us(ns):7.2f}  {ns * 100 / max(1, total[bucket]):5.1f}%  "
                   f"{self_incomplete[bucket][sym] * 100 / ns:4.0f}% inc.  {sym}")
+    print()
+    print(f"top {args.top} dob:: functions in the HTTP layer bucket, inclusive (us per request, share of the bucket):")
+    for sym, ns in inclusive.most_common(args.top):
+        print(f"  {us(ns):7.2f}  {ns * 100 / max(1, total['HTTP layer']):5.1f}%  {sym}")
     print()
     print("kernel bucket by its caller (the first user-space frame under the kernel's, e.g. the syscall wrapper):")
     for sym, ns in kernel_entry.most_common(10):

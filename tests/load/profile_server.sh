@@ -22,7 +22,10 @@
 # CALL_GRAPH: dwarf (default; DWARF_STACK bytes of stack copied per sample, default 16384 — a
 # deeper stack is truncated) or fp (frame pointers: the server's own code has them in this build,
 # the system's libraries — libc, libstdc++, GMP, tcmalloc — do not, which breaks chains through
-# them). Try both; the report says which was used and how many stacks were complete.
+# them). Try both; the report says which was used and how many stacks were complete (on this VM:
+# dwarf about 97 %, the misses mostly in GMP's assembly; fp about 75 %, so that worker samples
+# under the handler fall into the HTTP layer). The samples account for about 90 % of the CPU time
+# /proc reports for the window ("coverage"), so the buckets' sum is a little below it.
 #
 # Environment (defaults): PROFILE_BUILD_DIR  CONNECTIONS (8)  WARMUP (5)  PROFILE_SECONDS (10)
 #   FREQ (2999)  CALL_GRAPH (dwarf)  DWARF_STACK (16384)  SERVER_CPU (1)  CLIENT_CPU (0)

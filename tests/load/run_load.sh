@@ -385,9 +385,9 @@ awk -v req="$requests" -v dur="$(field duration_us)" -v rps="$rps" \
     -v server_bin="$SERVER_BIN" -v server_kind="$SERVER_KIND" -v server_args="$SERVER_ARGS" \
     -v slowc="$SLOW_CONNECTIONS" -v slow="${slow_summary#corpus.lua: }" \
     -v bg="${bg_summary#background.py: }" -v probe="${probe_summary#background.py: }" -v probe_nice="$PROBE_NICE" \
-    -v counters="$counter_delta" -v result_file="$RESULT_FILE" -v bad_file="$bad_file" 'BEGIN {
+    -v counters="$counter_delta" -v has_timeouts="$(grep -c '^timeout_idle ' <<< "$counters_after" || true)" -v result_file="$RESULT_FILE" -v bad_file="$bad_file" 'BEGIN {
   n = split(counters, kv, " "); for (i = 1; i <= n; i++) { split(kv[i], p, "="); sc[p[1]] = p[2] }
-  have_counters = counters != ""
+  have_counters = has_timeouts > 0  # dob_timeouts_total: the Beast server
   printf "\n=== dob-server load test: %d connections, %s, %.1f s, corpus of %d requests ===\n", conns, threads_label, dur / 1e6, corpus_size
   printf "server         %s (%s)%s\n", server_bin, server_kind, server_args != "" ? " " server_args : ""
   if (slowc > 0) {
@@ -424,9 +424,9 @@ awk -v req="$requests" -v dur="$(field duration_us)" -v rps="$rps" \
     printf "health probe   GET /healthz every 10 ms (nice %d): %d answered, p50 %.3f ms   p90 %.3f ms   p99 %.3f ms   max %.3f ms, %d errors, %d reconnects (keep-alive allowance)\n", probe_nice, q["probe_n"], q["probe_p50_us"] / 1e3, q["probe_p90_us"] / 1e3, q["probe_p99_us"] / 1e3, q["probe_max_us"] / 1e3, q["probe_errors"], q["probe_reconnects"]
     bg_bad += q["probe_errors"] + q["connect_errors"] + q["timed_out"]
   }
-  if (have_counters) {
-    line = ""
-    for (k in sc) if (k ~ /^status_/) line = line sprintf(" %s: %d", substr(k, 8), sc[k])
+  line = ""
+  for (k in sc) if (k ~ /^status_/) line = line sprintf(" %s: %d", substr(k, 8), sc[k])
+  if (line != "") {
     printf "server answers during the run, by status (/metrics):%s\n", line
   }
   if (result_file != "") {
