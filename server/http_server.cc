@@ -714,6 +714,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
   void Respond(HttpReply reply, bool close) {
     if (closed_) return;
+    if (peer_gone_ && state_ == ConnectionState::kProcessing) {
+      // The answer of a request whose client left (its analysis was cancelled): nobody reads it.
+      FinishAbandoned(499);
+      return Close();
+    }
     CancelTimer();
     if (request_id_.empty()) {
       request_id_ = SanitizeRequestId(head_.request_id);
@@ -873,8 +878,15 @@ struct HttpServer::Impl {
   bool bound = false;
   bool listener_failed = false;
 
+  // With one I/O thread every handler runs on it, so a connection needs no strand of its own;
+  // with several, each connection's handlers are serialised by a strand.
+  net::any_io_executor ConnectionExecutor() {
+    if (shared.options.operations.io_threads == 1) return shared.ioc.get_executor();
+    return net::make_strand(shared.ioc);
+  }
+
   void Accept() {
-    shared.acceptor.async_accept(net::make_strand(shared.ioc), [this](const error_code& ec, tcp::socket socket) {
+    shared.acceptor.async_accept(ConnectionExecutor(), [this](const error_code& ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !shared.acceptor.is_open()) return;
       if (ec) {
         // Out of descriptors or memory: wait a moment instead of spinning on the error.

@@ -441,6 +441,42 @@ TEST(Departures, SweepStopsWhenTheClientLeaves) {
   EXPECT_TRUE(WaitFor([&] { return Metric(server.port(), "dob_requests_total{route=\"/v1/sweep\",status=\"499\"}") == 1; }));
 }
 
+// A /v1/family body whose exact analysis takes seconds (degree 30, 12 parameters, a free
+// parameter of degree 30).
+std::string SlowFamilyBody() {
+  Json coefficients = Json::array();
+  for (int k = 30; k >= 0; --k) {
+    double binomial = 1;
+    for (int i = 1; i <= k; ++i) binomial = binomial * (30 - k + i) / i;
+    std::string c = std::to_string(static_cast<long long>(binomial + 0.5)) + "*(g+1)^" + std::to_string(30 - k) +
+                    " + g^2*" + std::to_string(k % 3);
+    if (k < 12) c += " + q" + std::to_string(k);
+    coefficients.push_back(c);
+  }
+  Json parameters = Json::object();
+  for (int k = 0; k < 12; ++k) parameters["q" + std::to_string(k)] = {"-1/10", "1/10"};
+  return Json{{"coefficients", coefficients}, {"parameters", parameters}, {"free", {{"name", "g"}, {"range", {-5, nullptr}}}}}
+      .dump();
+}
+
+// One analysis whose client leaves is cancelled: the worker is free again long before the
+// deadline (60 s here), and the request is counted 499, not answered 504 to nobody.
+TEST(Departures, AnalysisCancelledWhenTheClientLeaves) {
+  HttpServerOptions options = Options(1);
+  options.service.time_limit = std::chrono::milliseconds(60000);
+  testing::ServingServer server(options);
+  const std::string body = SlowFamilyBody();
+  {
+    RawConnection c(server.port());
+    ASSERT_TRUE(c.Send(RequestHead("POST", "/v1/family", body.size()) + body));
+    ASSERT_TRUE(WaitFor([&] { return server.server().Stats().analyses_running == 1; }));
+  }
+  EXPECT_TRUE(WaitFor([&] { return server.server().Stats().analyses_running == 0; }, 5000 * kSlow))
+      << "the analysis went on for its departed client";
+  EXPECT_TRUE(WaitFor([&] { return Metric(server.port(), "dob_requests_total{route=\"/v1/family\",status=\"499\"}") == 1; }));
+  EXPECT_EQ(Metric(server.port(), "dob_requests_total{route=\"/v1/family\",status=\"504\"}"), -1);
+}
+
 // A client that stops reading a batch's answer: the writes stall, the write timeout closes the
 // connection, and the batch stops scheduling lines.
 TEST(Departures, BatchStopsWhenItsReaderStalls) {
