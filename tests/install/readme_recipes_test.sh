@@ -2,7 +2,7 @@
 # The README's "Install" block and the three recipes of "Running a big study" (GNU parallel with
 # dob-analyze, GNU parallel with curl against dob-server, a Slurm job array), taken out of
 # README.md and run exactly as written — so they cannot drift — on a generated study of 3,000
-# varied g-lower requests with ids (some Edge-theorem, some invalid). Every recipe must give back
+# varied g-lower requests with ids (some Edge-theorem, some invalid; fewer under the sanitizers). Every recipe must give back
 # every line, in order, equal to one `dob-analyze --batch` run of the whole study (but
 # elapsed_ms, and line numbers, which restart in each 1,000-line chunk), and must fail loudly
 # (non-zero exit) when a chunk fails. The Install block installs under $HOME/.local, so HOME is a
@@ -60,18 +60,22 @@ grep -q 'dob-analyze - exact robust-stability sets' "$tmp/install.out" || fail "
 export PATH="$HOME/.local/bin:$PATH"
 [ "$(command -v dob-analyze)" = "$HOME/.local/bin/dob-analyze" ] || fail "dob-analyze on the PATH is not the installed one"
 
-# 2. The study: 3,000 requests with ids s0001..s3000, varied gains, plant boxes, DOb orders,
-#    methods and options; every 100th with an uncertain numerator (Edge theorem), every 250th
-#    with a backwards interval (an error line).
-awk 'BEGIN {
-  for (i = 1; i <= 3000; i++) {
-    num = (i % 100 == 0) ? "[[0.8, 1.2], 9]" : "[1, 9]"
+# 2. The study: 3,000 requests with ids s0001..s3000 (1,200 under AddressSanitizer, which
+#    analyses some 40 times slower: still three chunks, the last one short), varied gains, plant
+#    boxes, DOb orders, methods and options; every 20th with a second-order DOb and every 300th
+#    with an uncertain numerator (both Edge theorem, a few ms and ~30 ms), every 250th with a
+#    backwards interval (an error line). About 2 s of analysis in all in a Release build.
+lines=3000
+if ldd "$(command -v dob-analyze)" 2>/dev/null | grep -q libasan; then lines=1200; fi
+awk -v lines="$lines" 'BEGIN {
+  for (i = 1; i <= lines; i++) {
+    num = (i % 300 == 150) ? "[[0.8, 1.2], 9]" : "[1, 9]"
     a2 = (i % 250 == 0) ? "[8, 0.2]" : sprintf("[%.1f, %d]", 0.1 + (i % 5) / 10, 4 + i % 5)
     line = sprintf("{\"id\": \"s%04d\", \"plant\": {\"numerator\": %s, \"denominator\": [%s, [%d, %d], [%d, %d]]}, ", \
                    i, num, a2, 2 + i % 3, 12 + i % 4, 10 + i % 6, 30 + i % 7)
     line = line sprintf("\"nominal\": {\"numerator\": [1, 9], \"denominator\": [1, 8, 20]}, ")
     line = line sprintf("\"controller\": {\"pid\": {\"kp\": %.1f, \"ki\": %d, \"kd\": %.2f}}, \"dob\": {\"order\": %d}", \
-                        5 + (i * 7 % 23) / 2, 10 + i * 13 % 40, (i % 4) / 4, (i % 10 == 0) ? 2 : 1)
+                        5 + (i * 7 % 23) / 2, 10 + i * 13 % 40, (i % 4) / 4, (i % 20 == 0) ? 2 : 1)
     if (i % 7 == 0) line = line ", \"method\": \"kharitonov\""
     if (i % 11 == 0) line = line ", \"at_g0\": [30]"
     if (i % 13 == 0) line = line ", \"require\": [\"outer\"]"
@@ -86,16 +90,16 @@ single_ms=$(( $(now_ms) - t0 ))
 normalise() { sed -E 's/"elapsed_ms":[0-9.e+-]+//g' "$1"; }
 awk '{ n = (NR - 1) % 1000 + 1; sub(/"line":[0-9]+,/, "\"line\":" n ","); print }' "$tmp/single.ndjson" |
   sed -E 's/"elapsed_ms":[0-9.e+-]+//g' >"$tmp/expected.ndjson"
-seq -f 's%04g' 3000 >"$tmp/ids"
+seq -f 's%04g' "$lines" >"$tmp/ids"
 errors=$(grep -c '"error"' "$tmp/single.ndjson")
-[ "$errors" -eq 12 ] || fail "the study has $errors error lines, want 12 (every 250th)"
+[ "$errors" -eq $((lines / 250)) ] || fail "the study has $errors error lines, want $((lines / 250)) (every 250th)"
 grep -q '"loops"' "$tmp/single.ndjson" || fail "the study gave no results"
 
 # check_results NAME FILE: every line, in order, equal to the reference.
 check_results() {
-  local lines
-  lines=$(wc -l <"$2")
-  [ "$lines" -eq 3000 ] || fail "$1: $lines lines, want 3000"
+  local got
+  got=$(wc -l <"$2")
+  [ "$got" -eq "$lines" ] || fail "$1: $got lines, want $lines"
   grep -oE '^\{"id":"s[0-9]{4}"' "$2" | cut -d'"' -f4 | cmp -s - "$tmp/ids" || fail "$1: ids missing or out of order"
   local differs
   if ! differs=$(normalise "$2" | cmp - "$tmp/expected.ndjson" 2>&1); then
@@ -179,6 +183,6 @@ if DOB_MAX_BATCH_LINES=999 PATH="$tmp/fakebin:$PATH" bash -e -c "$slurm_recipe" 
   fail "Slurm recipe: exit 0 although every task failed"
 fi
 
-echo "recipes on 3,000 lines: single --batch ${single_ms} ms, parallel+dob-analyze ${cli_ms:-?} ms," \
+echo "recipes on $lines lines: single --batch ${single_ms} ms, parallel+dob-analyze ${cli_ms:-?} ms," \
      "parallel+curl ${curl_ms:-?} ms, Slurm stand-in ${slurm_ms:-?} ms"
 finish

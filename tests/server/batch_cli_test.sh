@@ -65,21 +65,26 @@ run "empty batch" 0 --batch "$tmp/empty.ndjson"
 [ -z "$out" ] || fail "empty batch printed: ${out:0:200}"
 
 # 7. Progress. stderr not a terminal: none by default. --progress: a first and a final report on
-#    stderr, stdout byte for byte the same (but elapsed_ms).
-run "no progress off a terminal" 0 --batch "$tmp/mixed.ndjson"
+#    stderr, stdout byte for byte the same (but elapsed_ms). Four fast lines, one of them bad.
+{ with_id 1 "$paper"; with_id 2 "$paper"; printf '{"plant": \n'; with_id 4 "$paper"; } >"$tmp/quick.ndjson"
+run "no progress off a terminal" 0 --batch "$tmp/quick.ndjson"
 [ -s "$tmp/stderr" ] && fail "progress without a terminal or --progress: $(head -c 300 "$tmp/stderr")"
 plain=$(printf '%s\n' "$out" | strip)
-run "--progress" 0 --batch --progress "$tmp/mixed.ndjson"
+run "--progress" 0 --batch --progress "$tmp/quick.ndjson"
 [ "$(printf '%s\n' "$out" | strip)" = "$plain" ] || fail "--progress changed stdout"
 grep -q '^dob-analyze: 0/4 lines (0 %)$' "$tmp/stderr" || fail "--progress: no first report: $(cat "$tmp/stderr")"
 tail -n 1 "$tmp/stderr" | grep -qE '^dob-analyze: 4 lines in [0-9.]+ s \([0-9.]+ lines/s\), 1 error$' ||
   fail "--progress: final report: $(tail -n 1 "$tmp/stderr")"
-run "--no-progress wins" 0 --batch --progress --no-progress "$tmp/mixed.ndjson"
+run "--no-progress wins" 0 --batch --progress --no-progress "$tmp/quick.ndjson"
 [ -s "$tmp/stderr" ] && fail "--no-progress still reported: $(head -c 300 "$tmp/stderr")"
 
-# A study of about 2 s: 60 Edge-theorem lines (~30 ms each) among 1,000 fast ones.
-for i in $(seq 1000); do
-  if (( i % 17 == 0 )); then with_id "$i" "$affine"; else with_id "$i" "$paper"; fi
+# A study of about 2.5 s on one worker, whatever the build (sanitizers are many times slower):
+# as many Edge-theorem lines as take that long, timed on one, spread among 200 fast ones.
+affine_ms=$("$bin" "$root/examples/paper-affine.json" | grep -oE '"elapsed_ms":[0-9]+' | grep -oE '[0-9]+$')
+slow=$(( 2500 / (${affine_ms:-30} + 1) + 1 ))
+(( slow > 100 )) && slow=100
+for i in $(seq 200); do
+  if (( i % (200 / slow) == 0 )); then with_id "$i" "$affine"; else with_id "$i" "$paper"; fi
 done >"$tmp/study.ndjson"
 total=$(wc -l <"$tmp/study.ndjson")
 now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
@@ -110,7 +115,7 @@ if command -v script >/dev/null; then
   grep -qaE "dob-analyze: $total lines in [0-9.]+ (s|min [0-9]+ s) \([0-9.]+ lines/s\), 0 errors" "$tmp/tty.log" ||
     fail "terminal: no final report: $(tr '\r' '\n' <"$tmp/tty.log" | tail -n 3)"
   [ "$(wc -l <"$tmp/tty.out")" -eq "$total" ] || fail "terminal: stdout lost lines"
-  script -qefc "'$bin' --batch --no-progress '$tmp/mixed.ndjson' >/dev/null" "$tmp/quiet.log" >/dev/null 2>&1
+  script -qefc "'$bin' --batch --no-progress '$tmp/quick.ndjson' >/dev/null" "$tmp/quiet.log" >/dev/null 2>&1
   grep -qa 'lines' "$tmp/quiet.log" && fail "terminal: --no-progress still reported"
 fi
 

@@ -166,10 +166,11 @@ for mode in "${modes[@]}"; do
   expect_problem "$name" 413
   expect_stderr_line "$name" 'the limit is'
 done
-if [ -x /usr/bin/time ]; then
-  # Peak memory (KiB) of reading /dev/zero: the program's own (about 12 MiB; more under the
-  # sanitizers) plus the limit, as the buffer is one mapping of limit + 1 bytes — not a buffer
-  # regrown by doubling (twice to three times the limit) nor one without end.
+if [ -x /usr/bin/time ] && ! ldd "$bin" 2>/dev/null | grep -q libasan; then
+  # Peak memory (KiB) of reading /dev/zero: the program's own (about 12 MiB) plus the limit, as
+  # the buffer is one mapping of limit + 1 bytes — not a buffer regrown by doubling (twice to
+  # three times the limit) nor one without end. (Not under AddressSanitizer, whose own memory
+  # varies by more than the limits here.)
   peak() { /usr/bin/time -f %M -o "$tmp/rss" timeout 20 "$bin" "$@" - </dev/zero >/dev/null 2>&1; tail -n 1 "$tmp/rss"; }
   base=$(peak --max-body-bytes 64)
   small=$(peak --max-body-bytes 16777216)
