@@ -354,15 +354,16 @@ class Connection : public std::enable_shared_from_this<Connection> {
       if (!request_active_) StartRequest();
       error_code ec;
       const std::size_t used = parser_->put(in_.data(), ec);
+      if (ec && ec != http::error::need_more) {
+        head_ = std::move(parser_->head());
+        const std::string_view unparsed(static_cast<const char*>(in_.data().data()), in_.size());
+        return Respond(detail::ParseErrorReply(*parser_, ec, static_cast<std::size_t>(ops().max_header_bytes),
+                                               ops().max_header_fields, unparsed),
+                       true);
+      }
       in_.consume(used);
       if (phase_ == Phase::kBody) body_received_ += used;
       if (ec == http::error::need_more) return ReadMore();
-      if (ec) {
-        head_ = parser_->head();
-        return Respond(detail::ParseErrorReply(*parser_, ec, static_cast<std::size_t>(ops().max_header_bytes),
-                                               ops().max_header_fields),
-                       true);
-      }
       if (!head_checked_ && parser_->is_header_done()) {
         head_checked_ = true;
         if (!OnHead()) return;

@@ -45,7 +45,10 @@
 // a batch is answered whole, not streamed, and a sweep by HandleSweep (the server fans out the
 // same AnswerSweepPoint calls); admission counters are the two bits above, not real load.
 // DOB_FUZZ_VERBOSE=1 prints each request's method, target and answer (to read a corpus);
-// DOB_FUZZ_STRICT=1 adds two invariants the server does not meet yet (see kStrict below).
+// Two invariants found broken by this harness and fixed in the parser: a head is at most
+// max_header_bytes however its bytes arrive (Beast 1.74 applies header_limit to the request line
+// and the fields apart, and per put() only to bytes not yet consumed), and a request line naming
+// HTTP/1.0 or HTTP/1.1 is never answered 505 (Beast reports a bare-LF line end as bad_version).
 #include <boost/beast/core/flat_buffer.hpp>
 #include <boost/beast/http/error.hpp>
 
@@ -83,13 +86,6 @@ namespace http = beast::http;
 using dob::fuzz::Finding;
 
 const bool kVerbose = std::getenv("DOB_FUZZ_VERBOSE") != nullptr;
-// DOB_FUZZ_STRICT=1 adds two invariants the server does not meet yet (so they are off by
-// default, lest every run stop at once): a head is at most max_header_bytes however its bytes
-// arrive (Beast 1.74 applies header_limit to the request line and to the fields separately, and
-// per put() only to the bytes not yet consumed, so a long target plus long fields, or fields
-// sent in reads that end just past a field, pass the limit); and a request line naming
-// HTTP/1.0 or HTTP/1.1 is never answered 505 (a bare-LF line ending is Beast's bad_version).
-const bool kStrict = std::getenv("DOB_FUZZ_STRICT") != nullptr;
 
 constexpr std::size_t kMaxHeaderBytes = 2048;  // below -max_len (4096), so 431 by bytes is reachable
 constexpr int kMaxHeaderFields = 32;
@@ -236,6 +232,8 @@ class Connection {
       const bool header_was_done = parser.is_header_done();
       const std::size_t used = parser.put(in_.data(), ec);
       if (used > offered) Finding("put() used more bytes than it was given", input_);
+      // As the connection does: a parse error is answered from the bytes before consume().
+      if (ec && ec != http::error::need_more) unparsed_.assign(static_cast<const char*>(in_.data().data()), in_.size());
       in_.consume(used);
       consumed_ += used;
       request_bytes += used;
@@ -250,7 +248,7 @@ class Connection {
       if (!head_checked && parser.is_header_done()) {
         head_checked = true;
         if (header_bytes == 0) Finding("a header parsed from no bytes", input_);
-        if (kStrict && header_bytes > kMaxHeaderBytes) {
+        if (header_bytes > kMaxHeaderBytes) {
           Finding("a head of " + std::to_string(header_bytes) + " bytes accepted (max_header_bytes " +
                       std::to_string(kMaxHeaderBytes) + ")",
                   input_);
@@ -272,14 +270,13 @@ class Connection {
 
   bool ParseError(const dob::detail::RequestParser& parser, const beast::error_code& ec) {
     head_ = parser.head();
-    const dob::HttpReply reply = dob::detail::ParseErrorReply(parser, ec, kMaxHeaderBytes, kMaxHeaderFields);
+    const dob::HttpReply reply = dob::detail::ParseErrorReply(parser, ec, kMaxHeaderBytes, kMaxHeaderFields, unparsed_);
     Log("parse error (" + ec.message() + ")", reply);
     if (reply.status != 400 && reply.status != 431 && reply.status != 505) {
       Finding("a parse error answered " + std::to_string(reply.status) + " (" + ec.message() + ")", input_);
     }
-    if (kStrict && reply.status == 505) {
-      // The request line is still unconsumed in the buffer (bad_version is a start-line error).
-      const std::string_view rest(static_cast<const char*>(in_.data().data()), in_.size());
+    if (reply.status == 505) {
+      const std::string_view rest = unparsed_;
       std::string_view line = rest.substr(0, rest.find('\n'));
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       const std::string_view version = line.substr(line.rfind(' ') + 1);
@@ -573,6 +570,7 @@ class Connection {
   dob::ServiceMetrics metrics_;
   std::size_t consumed_ = 0;
   bool closed_ = false;
+  std::string unparsed_;  // the buffer at a parse error, before consume()
   // The current request.
   dob::RequestHead head_;
   const dob::Route* route_ = nullptr;
