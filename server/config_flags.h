@@ -8,7 +8,8 @@
 //   --max-number-chars N text of one number or expression (default 10000)
 //   --max-exponent N     |exponent| in scientific notation (default 400)
 //   --deadline-ms N      time limit of one request, first byte to last (default 10000)
-//   --batch-deadline-ms N  time limit of one whole batch or sweep request (default 300000)
+//   --batch-deadline-ms N  time limit of one whole batch or sweep request to the server (default
+//                          300000; dob-analyze --batch has none, each line has --deadline-ms)
 //   --max-batch-lines N  request lines of one POST /v1/batch or dob-analyze --batch (default 10000)
 //   --max-batch-bytes N  body of one batch (default 67108864 = 64 MiB)
 //   --batch-workers N    threads analysing one batch's lines or one sweep's points (default 2)
