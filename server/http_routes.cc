@@ -27,19 +27,15 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-// The media type of a Content-Type value, lower-cased, without parameters.
-std::string MediaType(std::string_view content_type) {
-  return Lower(Trim(content_type.substr(0, content_type.find(';'))));
-}
-
 // application/json, or any type/subtype ending in "+json" (RFC 6839), e.g.
-// application/problem+json; parameters (charset) are allowed.
+// application/problem+json; parameters (charset) are allowed. Case-insensitive, no allocation
+// (it runs for every request).
 bool IsJsonMediaType(std::string_view content_type) {
-  const std::string type = MediaType(content_type);
-  if (type == "application/json") return true;
+  const std::string_view type = Trim(content_type.substr(0, content_type.find(';')));
+  if (EqualsIgnoringCase(type, "application/json")) return true;
   const std::size_t slash = type.find('/');
-  return slash != std::string::npos && slash > 0 && type.size() > slash + 6 &&
-         type.compare(type.size() - 5, 5, "+json") == 0;
+  return slash != std::string_view::npos && slash > 0 && type.size() > slash + 6 &&
+         EqualsIgnoringCase(type.substr(type.size() - 5), "+json");
 }
 
 // ":8080", ":" or "" (RFC 3986: port = *DIGIT).
@@ -48,23 +44,30 @@ bool IsPortSuffix(std::string_view rest) {
   return rest.front() == ':' && std::all_of(rest.begin() + 1, rest.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
-// The host part of a Host header: "example.org:8080" → "example.org", "[::1]:80" → "::1";
-// nullopt when it is not host[:port].
-std::optional<std::string> HostPart(std::string_view value) {
+// The host part of a Host header, as sent: "example.org:8080" → "example.org", "[::1]:80" →
+// "::1"; nullopt when it is not host[:port]. A view into `value`: no allocation per request.
+std::optional<std::string_view> HostView(std::string_view value) {
   value = Trim(value);
   if (value.empty()) return std::nullopt;
   if (value.front() == '[') {
     const std::size_t close = value.find(']');
     if (close == std::string_view::npos || !IsPortSuffix(value.substr(close + 1))) return std::nullopt;
-    return Lower(value.substr(1, close - 1));
+    return value.substr(1, close - 1);
   }
   const std::size_t colon = value.find(':');
   if (colon != std::string_view::npos && value.find(':', colon + 1) != std::string_view::npos) {
-    return Lower(value);  // a bare IPv6 address
+    return value;  // a bare IPv6 address
   }
   const std::string_view host = value.substr(0, colon);
   if (host.empty() || (colon != std::string_view::npos && !IsPortSuffix(value.substr(colon)))) return std::nullopt;
-  return Lower(host);
+  return host;
+}
+
+// The same, lower-cased (for --allowed-hosts).
+std::optional<std::string> HostPart(std::string_view value) {
+  const std::optional<std::string_view> host = HostView(value);
+  if (!host) return std::nullopt;
+  return Lower(*host);
 }
 
 std::string RouteList() {
@@ -182,10 +185,13 @@ StatusOr<AllowedHosts> ParseAllowedHosts(std::string_view list) {
 
 bool HostAllowed(const AllowedHosts& allowed, std::string_view host_header) {
   if (allowed.any) return true;
-  std::optional<std::string> host = HostPart(host_header);
+  std::optional<std::string_view> host = HostView(host_header);
   if (!host) return false;
-  if (!host->empty() && host->back() == '.') host->pop_back();  // "localhost." is localhost
-  return std::find(allowed.names.begin(), allowed.names.end(), *host) != allowed.names.end();
+  if (!host->empty() && host->back() == '.') host->remove_suffix(1);  // "localhost." is localhost
+  for (const std::string& name : allowed.names) {
+    if (EqualsIgnoringCase(name, *host)) return true;
+  }
+  return false;
 }
 
 HttpReply NotFoundReply(const RequestHead& head) {
