@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cstdint>
+#include <functional>
 #include <optional>
 
 namespace dob {
@@ -64,9 +66,103 @@ std::optional<std::string> RescueHugeNumbers(std::string_view text) {
   return out;
 }
 
+// The number of elements of every array and object of `text`, in the order they open (outside
+// strings, as the parser meets them), for at most `max_depth` levels: the tree builder reserves
+// each container's vector once, so that a large object's members are neither moved nor left
+// behind by doubling (an 80,000-key object would otherwise touch twice its size in fresh pages,
+// most of the time of its first parse). A hint only: malformed text gives wrong counts, never
+// more than the text has commas.
+std::vector<std::uint32_t> ContainerSizes(std::string_view text, int max_depth) {
+  std::vector<std::uint32_t> sizes;
+  struct Open {
+    std::size_t index;
+    bool has_element;
+  };
+  std::vector<Open> stack;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    switch (c) {
+      case '"':
+        if (!stack.empty()) stack.back().has_element = true;
+        for (++i; i < text.size() && text[i] != '"'; ++i) {
+          if (text[i] == '\\') ++i;
+        }
+        break;
+      case '{':
+      case '[':
+        if (static_cast<int>(stack.size()) >= max_depth) return sizes;  // the parse fails there anyway
+        if (!stack.empty()) stack.back().has_element = true;
+        sizes.push_back(0);
+        stack.push_back({sizes.size() - 1, false});
+        break;
+      case ',':
+        if (!stack.empty()) ++sizes[stack.back().index];
+        break;
+      case '}':
+      case ']':
+        if (stack.empty()) return sizes;
+        if (stack.back().has_element) ++sizes[stack.back().index];
+        stack.pop_back();
+        break;
+      case ' ':
+      case '\t':
+      case '\n':
+      case '\r':
+      case ':':
+        break;
+      default:
+        if (!stack.empty()) stack.back().has_element = true;
+    }
+  }
+  return sizes;
+}
+
+// The keys of one large open object, for the duplicate check: an open-addressing table of member
+// positions keyed by the keys' hashes, which are kept beside it. About 12 bytes per key (the
+// members hold the keys themselves): an 80,000-key object costs a megabyte here, where a set of
+// strings cost five. Lookups compare keys only where the 32-bit hashes agree.
+class KeyIndex {
+ public:
+  using Members = std::vector<std::pair<std::string, JsonNode>>;
+
+  // Records `key` as member number hashes_.size() (members are added in order) unless it is
+  // already there; false for a duplicate.
+  bool Insert(const std::string& key, const Members& members) {
+    if (2 * (hashes_.size() + 1) > slots_.size()) Grow();
+    const std::uint32_t hash = Hash(key);
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = hash & mask;
+    for (; slots_[i] != 0; i = (i + 1) & mask) {
+      const std::uint32_t position = slots_[i] - 1;
+      if (hashes_[position] == hash && members[position].first == key) return false;
+    }
+    slots_[i] = static_cast<std::uint32_t>(hashes_.size()) + 1;
+    hashes_.push_back(hash);
+    return true;
+  }
+
+ private:
+  static std::uint32_t Hash(const std::string& key) { return static_cast<std::uint32_t>(std::hash<std::string>{}(key)); }
+
+  // Doubles the table (at least 64 slots) and re-enters every position by its kept hash.
+  void Grow() {
+    std::vector<std::uint32_t> slots(std::max<std::size_t>(64, 2 * slots_.size()), 0);
+    const std::size_t mask = slots.size() - 1;
+    for (std::uint32_t position = 0; position < hashes_.size(); ++position) {
+      std::size_t i = hashes_[position] & mask;
+      while (slots[i] != 0) i = (i + 1) & mask;
+      slots[i] = position + 1;
+    }
+    slots_ = std::move(slots);
+  }
+
+  std::vector<std::uint32_t> slots_;   // member position + 1; 0 is empty; a power of two in size
+  std::vector<std::uint32_t> hashes_;  // hashes_[position]: the hash of that member's key
+};
+
 class TreeBuilder final : public nlohmann::json_sax<nlohmann::json> {
  public:
-  explicit TreeBuilder(int max_depth) : max_depth_(max_depth) {}
+  TreeBuilder(int max_depth, std::vector<std::uint32_t> sizes) : max_depth_(max_depth), sizes_(std::move(sizes)) {}
 
   bool null() override { return Add(JsonNode{}); }
   bool boolean(bool value) override {
@@ -87,11 +183,24 @@ class TreeBuilder final : public nlohmann::json_sax<nlohmann::json> {
   }
   bool binary(binary_t&) override { return Fail("binary values are not JSON text"); }
   bool start_object(std::size_t) override { return Open(JsonNode::Kind::kObject); }
+  // A duplicate key is refused. Small objects (the usual ones) are scanned; from kIndexedMembers
+  // members on, the open object's keys are also kept in a KeyIndex, so that an object of n keys
+  // costs O(n) expected, not O(n²) (80,000 keys took 13 s to refuse by scanning).
   bool key(string_t& value) override {
-    JsonNode& object = stack_.back();
-    for (const auto& [k, v] : object.members) {
-      if (k == value) return Fail("duplicate key \"" + value + "\"", Pointer() + "/" + JsonPointerToken(value));
+    const JsonNode& object = stack_.back();
+    std::optional<KeyIndex>& index = key_index_.back();
+    bool duplicate = false;
+    if (index) {
+      duplicate = !index->Insert(value, object.members);
+    } else {
+      for (const auto& [k, v] : object.members) duplicate = duplicate || k == value;
+      if (!duplicate && object.members.size() + 1 >= kIndexedMembers) {
+        index.emplace();
+        for (const auto& [k, v] : object.members) index->Insert(k, object.members);
+        index->Insert(value, object.members);
+      }
     }
+    if (duplicate) return Fail("duplicate key \"" + value + "\"", Pointer() + "/" + JsonPointerToken(value));
     pending_key_ = std::move(value);
     return true;
   }
@@ -143,13 +252,24 @@ class TreeBuilder final : public nlohmann::json_sax<nlohmann::json> {
     }
     JsonNode n;
     n.kind = kind;
+    if (opened_ < sizes_.size()) {
+      const std::uint32_t size = sizes_[opened_];
+      if (kind == JsonNode::Kind::kObject) {
+        n.members.reserve(size);
+      } else {
+        n.items.reserve(size);
+      }
+    }
+    ++opened_;
     keys_.push_back(std::move(pending_key_));
     stack_.push_back(std::move(n));
+    key_index_.emplace_back();
     return true;
   }
   bool Close() {
     JsonNode done = std::move(stack_.back());
     stack_.pop_back();
+    key_index_.pop_back();
     pending_key_ = std::move(keys_.back());
     keys_.pop_back();
     return Add(std::move(done));
@@ -179,8 +299,14 @@ class TreeBuilder final : public nlohmann::json_sax<nlohmann::json> {
     return false;
   }
 
+  static constexpr std::size_t kIndexedMembers = 16;
+
   int max_depth_;
   std::vector<JsonNode> stack_;
+  // Per open container: the keys of an object with kIndexedMembers members or more (else empty).
+  std::vector<std::optional<KeyIndex>> key_index_;
+  std::vector<std::uint32_t> sizes_;  // ContainerSizes of the text: a reservation per container
+  std::size_t opened_ = 0;            // containers opened so far
   std::vector<std::string> keys_;  // the key under which each open container will be stored
   std::string pending_key_;
   JsonNode root_;
@@ -234,19 +360,20 @@ StatusOr<JsonNode> ParseJson(std::string_view text, const JsonLimits& limits) {
     return LimitExceeded("the body has " + std::to_string(text.size()) + " bytes; the limit is " +
                          std::to_string(limits.max_bytes));
   }
-  TreeBuilder builder(limits.max_depth);
   bool ok = false;
+  std::optional<TreeBuilder> built;
   try {
     std::optional<std::string> rescued = RescueHugeNumbers(text);
     std::string_view input = rescued ? std::string_view(*rescued) : text;
+    TreeBuilder& builder = built.emplace(limits.max_depth, ContainerSizes(input, limits.max_depth));
     ok = nlohmann::json::sax_parse(input.begin(), input.end(), &builder);
   } catch (const std::exception& e) {
     return InvalidArgument(std::string("malformed JSON: ") + e.what());
   }
-  if (!ok || !builder.status().ok()) {
-    return builder.status().ok() ? InvalidArgument("malformed JSON") : builder.status();
+  if (!ok || !built->status().ok()) {
+    return built->status().ok() ? InvalidArgument("malformed JSON") : built->status();
   }
-  return builder.take();
+  return built->take();
 }
 
 }  // namespace dob

@@ -45,7 +45,9 @@ struct JsonLimits {
 
 // Parses one JSON document. Malformed text, a duplicate key or excess depth is
 // InvalidArgument (with the byte offset, or the pointer of the duplicate); text longer than
-// max_bytes is LimitExceeded. Cost linear in the text.
+// max_bytes is LimitExceeded. Members stay in document order. Cost linear in the text (expected:
+// the duplicate check scans objects of up to 15 members and hashes the keys of larger ones, so
+// an object of 80,000 keys is read, or refused, in milliseconds).
 StatusOr<JsonNode> ParseJson(std::string_view text, const JsonLimits& limits = {});
 
 // RFC 6901 escaping of one reference token ("~" → "~0", "/" → "~1").

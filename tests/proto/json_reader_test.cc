@@ -123,6 +123,46 @@ TEST(JsonReaderTest, DuplicateKeyPointerIsEscaped) {
 // The same key in sibling objects is not a duplicate.
 TEST(JsonReaderTest, SameKeyInSiblingsIsFine) { MustParse(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 1}, {"x": 2}]})"); }
 
+// {"k0":0,"k1":1,…,"k10":0,…} (the value is i mod 10) with `count` distinct keys, then `extra`
+// appended verbatim.
+std::string ManyKeys(int count, const std::string& extra = "") {
+  std::string text = "{";
+  for (int i = 0; i < count; ++i) text += (i ? ",\"k" : "\"k") + std::to_string(i) + "\":" + std::to_string(i % 10);
+  return text + extra + "}";
+}
+
+// A large object (80,000 keys, under 1 MiB; the duplicate check switches from a scan to a hash
+// set at 16 members) is read whole, in document order.
+TEST(JsonReaderTest, ManyDistinctKeysKeepDocumentOrder) {
+  const std::string text = ManyKeys(80000);
+  ASSERT_LT(text.size(), std::size_t{1} << 20);
+  const JsonNode n = MustParse(text);
+  ASSERT_EQ(n.members.size(), 80000u);
+  for (int i : {0, 15, 16, 17, 40000, 79999}) {
+    EXPECT_EQ(n.members[static_cast<std::size_t>(i)].first, "k" + std::to_string(i));
+    EXPECT_EQ(n.members[static_cast<std::size_t>(i)].second.text, std::to_string(i % 10));
+  }
+  const JsonNode* found = n.Find("k54321");
+  ASSERT_NE(found, nullptr);
+  EXPECT_EQ(found->text, "1");
+}
+
+// A duplicate is found wherever it is: at the end of 80,000 keys, and on both sides of the
+// switch to the hash set (the 16th and 17th member repeating an early key), in a nested object.
+TEST(JsonReaderTest, DuplicateAmongManyKeys) {
+  StatusOr<JsonNode> r = ParseJson(ManyKeys(80000, ",\"k12345\":0"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.status().field(), "/k12345");
+  for (int members : {15, 16, 17, 40}) {
+    const std::string inner = ManyKeys(members, ",\"k3\":0");
+    r = ParseJson("{\"outer\": [1, " + inner + "]}");
+    ASSERT_FALSE(r.ok()) << members;
+    EXPECT_EQ(r.status().field(), "/outer/1/k3") << members;
+    MustParse("{\"outer\": [1, " + ManyKeys(members, ",\"z\":0") + "]}");
+  }
+}
+
 std::string Nested(int depth) { return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']'); }
 
 // Nesting up to max_depth parses; one more level is InvalidArgument naming the limit.
