@@ -165,7 +165,7 @@ Rational DyadicOffset(const Rational& x, long j, int direction) {
 
 }  // namespace
 
-bool AlgebraicNumber::TryNewton(const Rational& width) {
+bool AlgebraicNumber::TryNewton(const Rational& width, const Deadline& deadline) {
   // Newton's method on dyadic iterates, from a long-double estimate when there is one (two exact
   // steps then reach 1e-32) else from the midpoint, then an exact certificate: the new interval
   // is accepted only if the defining polynomial changes sign across it (it lies inside the
@@ -203,6 +203,7 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   Rational x = start.value_or((lower_ + upper_) / 2);
   if (x < lower_ || x > upper_) x = (lower_ + upper_) / 2;
   for (int iteration = 0; iteration < 10; ++iteration) {
+    if (deadline.expired()) return false;  // two evaluations per step: milliseconds at high degree
     // x − p(x)/p'(x) = (p·M − N)/(q·M) with N = q^n·p(x), M = q^(n−1)·p'(x), x = p/q.
     Integer m = HomogeneousValue(derivative, x.get_num(), x.get_den());
     if (m == 0) return false;
@@ -222,17 +223,19 @@ bool AlgebraicNumber::TryNewton(const Rational& width) {
   return false;
 }
 
-void AlgebraicNumber::RefineToWidth(const Rational& width) {
+Status AlgebraicNumber::RefineToWidth(const Rational& width, const Deadline& deadline) {
   assert(width > 0);
   // Bisect a few times until Newton's method takes over (quadratic convergence, certified).
   while (!is_rational() && upper_ - lower_ > width) {
-    if (TryNewton(width)) return;
+    DOB_RETURN_IF_ERROR(deadline.Check("the refinement of an algebraic number"));
+    if (TryNewton(width, deadline)) return Status::Ok();
     for (int halving = 0; halving < 6 && upper_ - lower_ > width; ++halving) {
+      DOB_RETURN_IF_ERROR(deadline.Check("the refinement of an algebraic number"));
       Rational middle = (lower_ + upper_) / 2;
       int s = SignAt(middle);
       if (s == 0) {
         *this = AlgebraicNumber(middle);
-        return;
+        return Status::Ok();
       }
       if (s == sign_at_lower_) {
         lower_ = std::move(middle);
@@ -241,6 +244,7 @@ void AlgebraicNumber::RefineToWidth(const Rational& width) {
       }
     }
   }
+  return Status::Ok();
 }
 
 void AlgebraicNumber::RecogniseRational() {

@@ -10,7 +10,9 @@
 
 #include <string>
 
+#include "polynomial/deadline.h"
 #include "polynomial/polynomial.h"
+#include "polynomial/status.h"
 
 namespace dob {
 
@@ -34,8 +36,11 @@ class AlgebraicNumber {
 
   // Narrows the isolating interval to a width of at most `width` (> 0): Newton steps on dyadic
   // iterates certified by an exact sign change, bisection when that fails. Cost: a few exact
-  // evaluations (quadratic convergence), one per halving in the fallback.
-  void RefineToWidth(const Rational& width);
+  // evaluations (quadratic convergence), one per halving in the fallback; an evaluation of a
+  // defining polynomial of degree ~10³ with thousand-digit coefficients takes milliseconds, so
+  // `deadline` is looked at before each: DeadlineExceeded once it has passed, the interval then
+  // narrowed part of the way (still isolating). OK otherwise; with Never() always OK.
+  Status RefineToWidth(const Rational& width, const Deadline& deadline = Deadline::Never());
 
   // A rational root p/q (lowest terms) of the primitive defining polynomial has q | a_n, so
   // a_n·x is an integer: rounding a_n·x at the interval's middle gives the one candidate, which
@@ -60,7 +65,7 @@ class AlgebraicNumber {
   // Exact sign of the defining polynomial at x, in integer arithmetic (no gcds).
   int SignAt(const Rational& x) const;
   // One certified Newton refinement to `width`; false (interval unchanged) when it fails.
-  bool TryNewton(const Rational& width);
+  bool TryNewton(const Rational& width, const Deadline& deadline);
 
   Polynomial polynomial_;
   std::vector<Integer> integer_coefficients_;  // of polynomial_, ascending

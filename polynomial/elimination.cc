@@ -1,6 +1,6 @@
-// Elimination in κ for bivariate polynomials, with CGAL's Polynomial package over GMP
-// integers: square-free parts, resultants and subresultants. The second (and last) CGAL
-// translation unit of the project.
+// Gcds and square-free parts with CGAL's Polynomial package over GMP integers (its modular
+// gcd): the second (and last) CGAL translation unit of the project. The resultants and
+// subresultants of the elimination in κ are in bivariate.cc, by evaluation and interpolation.
 #include <CGAL/Gmpz.h>
 #include <CGAL/Polynomial.h>
 #include <CGAL/Polynomial_traits_d.h>
@@ -104,33 +104,16 @@ Polynomial Gcd(const Polynomial& a, const Polynomial& b) {
   return g * Rational(1 / g.leading());
 }
 
-StatusOr<BivariatePolynomial> SquareFreePartInKappa(const BivariatePolynomial& p) {
+StatusOr<BivariatePolynomial> SquareFreePartInKappa(const BivariatePolynomial& p, const Deadline& deadline) {
   if (p.degree_in_kappa() < 1) return p;
+  // One CGAL call, which cannot be stopped: the deadline is looked at before and after it.
+  DOB_RETURN_IF_ERROR(deadline.Check("the square-free part of an edge's Hurwitz determinant"));
   try {
-    return FromKernel(Traits::Make_square_free()(ToKernel(p)));
-  } catch (const std::exception& e) {
-    return InternalError(std::string("square-free part failed: ") + e.what());
-  }
-}
-
-StatusOr<KappaElimination> EliminateKappa(const BivariatePolynomial& p) {
-  if (p.degree_in_kappa() < 2) return InternalError("elimination in κ needs κ-degree >= 2");
-  try {
-    K2 k = ToKernel(p);
-    std::vector<K2> sres;
-    Traits::Polynomial_subresultants()(k, Traits::Differentiate()(k), std::back_inserter(sres));
-    if (sres.size() < 2) return InternalError("subresultant sequence too short");
-    KappaElimination out;
-    const K2& s0 = sres[0];  // the resultant, constant in κ
-    out.resultant = CGAL::is_zero(s0) ? Polynomial() : FromKernel(s0[0]);
-    const K2& s1 = sres[1];
-    if (!CGAL::is_zero(s1)) {
-      out.s0 = FromKernel(s1[0]);
-      if (s1.degree() >= 1) out.s1 = FromKernel(s1[1]);
-    }
+    BivariatePolynomial out = FromKernel(Traits::Make_square_free()(ToKernel(p)));
+    DOB_RETURN_IF_ERROR(deadline.Check("the square-free part of an edge's Hurwitz determinant"));
     return out;
   } catch (const std::exception& e) {
-    return InternalError(std::string("elimination in κ failed: ") + e.what());
+    return InternalError(std::string("square-free part failed: ") + e.what());
   }
 }
 

@@ -189,9 +189,9 @@ struct Value {
 class Parser {
  public:
   Parser(std::string_view text, const std::vector<std::string>& names, const ExpressionLimits& limits,
-         std::uint64_t work_spent)
-      : text_(text), names_(names), limits_(limits), n_(static_cast<int>(names.size())), work_before_(work_spent),
-        work_(work_spent) {}
+         std::uint64_t work_spent, const Deadline& deadline)
+      : text_(text), names_(names), limits_(limits), deadline_(deadline), n_(static_cast<int>(names.size())),
+        work_before_(work_spent), work_(work_spent) {}
 
   std::uint64_t work_spent() const { return work_; }
 
@@ -318,6 +318,7 @@ class Parser {
   void Leave() { --depth_; }
 
   Status Charge(std::uint64_t work, std::size_t offset, const std::string& what) {
+    DOB_RETURN_IF_ERROR(deadline_.Check(kStage));  // before every product and sum
     if (work > limits_.max_work || work_ + work > limits_.max_work) {
       return LimitExceeded(what + AtOffset(offset) + " is too costly to expand: it would exceed the work limit of " +
                            std::to_string(limits_.max_work) + " units" +
@@ -355,8 +356,25 @@ class Parser {
     const Shape sa = ShapeOf(a, limits_.max_coefficient_bits), sb = ShapeOf(b, limits_.max_coefficient_bits);
     DOB_RETURN_IF_ERROR(CheckBounds(ProductTermBound(sa, sb), sa.total_degree + sb.total_degree,
                                     ProductBitsBound(sa, sb), offset, what));
-    DOB_RETURN_IF_ERROR(Charge(ProductWork(sa.terms, sa.max_size, sb.terms, sb.max_size), offset, what));
-    return a * b;
+    const std::uint64_t work = ProductWork(sa.terms, sa.max_size, sb.terms, sb.max_size);
+    DOB_RETURN_IF_ERROR(Charge(work, offset, what));
+    const MultiPolynomial& many = a.terms().size() >= b.terms().size() ? a : b;
+    const MultiPolynomial& other = &many == &a ? b : a;
+    if (work <= kSliceWork || many.terms().size() < 2) return a * b;
+    // One product may be most of max_work (a good part of a second): the larger factor is
+    // multiplied in slices of its terms, each about kSliceWork, the deadline looked at between them.
+    const std::uint64_t slices = std::min<std::uint64_t>(many.terms().size(), (work + kSliceWork - 1) / kSliceWork);
+    const std::size_t per_slice = static_cast<std::size_t>((many.terms().size() + slices - 1) / slices);
+    MultiPolynomial out(n_), slice(n_);
+    std::size_t taken = 0;
+    for (const auto& [e, c] : many.terms()) {
+      slice.AddTerm(e, c);
+      if (++taken % per_slice != 0 && taken != many.terms().size()) continue;
+      out += slice * other;
+      slice = MultiPolynomial(n_);
+      DOB_RETURN_IF_ERROR(deadline_.Check(kStage));
+    }
+    return out;
   }
 
   // base^k by repeated multiplication with the base (cheaper than squaring for sparse
@@ -567,8 +585,13 @@ class Parser {
   }
 
   std::string_view text_;
+  // Work units (ExpressionLimits::max_work) of one slice of a large product: a few milliseconds.
+  static constexpr std::uint64_t kSliceWork = 20000;
+  static constexpr const char* kStage = "the expansion of an expression";
+
   const std::vector<std::string>& names_;
   const ExpressionLimits& limits_;
+  const Deadline& deadline_;
   const int n_;
   std::unordered_map<std::string_view, int> index_;
   Token cur_, prev_;
@@ -580,8 +603,9 @@ class Parser {
 }  // namespace
 
 StatusOr<MultiPolynomial> ParseExpression(std::string_view text, const std::vector<std::string>& names,
-                                          const ExpressionLimits& limits, std::uint64_t* work_spent) {
-  Parser parser(text, names, limits, work_spent != nullptr ? *work_spent : 0);
+                                          const ExpressionLimits& limits, std::uint64_t* work_spent,
+                                          const Deadline& deadline) {
+  Parser parser(text, names, limits, work_spent != nullptr ? *work_spent : 0, deadline);
   StatusOr<MultiPolynomial> out = parser.Run();
   if (work_spent != nullptr) *work_spent = parser.work_spent();
   return out;

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "polynomial/deadline.h"
 #include "polynomial/multi_polynomial.h"
 #include "polynomial/rational.h"
 #include "polynomial/status.h"
@@ -96,7 +97,12 @@ struct ExpressionLimits {
 // `work_spent` (optional, in/out) shares limits.max_work among several expressions, e.g. all
 // those of one request: the parse starts with *work_spent units already used, fails when the
 // total would pass the limit, and adds what it used (also when it fails).
+//
+// `deadline` (the request's, polynomial/deadline.h) is looked at before every sum and product,
+// and between the slices of a large product (each a few milliseconds): DeadlineExceeded within
+// one slice of its passing.
 StatusOr<MultiPolynomial> ParseExpression(std::string_view text, const std::vector<std::string>& names,
-                                          const ExpressionLimits& limits = {}, std::uint64_t* work_spent = nullptr);
+                                          const ExpressionLimits& limits = {}, std::uint64_t* work_spent = nullptr,
+                                          const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

@@ -10,16 +10,23 @@ namespace {
 
 // Fraction-free (Bareiss) determinant over Z: every division is exact, no gcds. Works in
 // place on `m` (destroyed) with one temporary: the GMP calls reuse the entries' storage.
-Integer Determinant(std::vector<std::vector<Integer>>& m) {
+// `deadline` is looked at before every pivot step (one step of a 39×39 minor with
+// thousand-digit entries takes milliseconds): false, `out` unset, once it has expired.
+bool Determinant(std::vector<std::vector<Integer>>& m, Integer& out, const Deadline& deadline) {
   const std::size_t n = m.size();
-  if (n == 0) return 1;
+  out = 1;
+  if (n == 0) return true;
   Integer previous = 1, t;
   int sign = 1;
   for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (deadline.expired()) return false;
     if (m[k][k] == 0) {
       std::size_t swap = k + 1;
       while (swap < n && m[swap][k] == 0) ++swap;
-      if (swap == n) return 0;
+      if (swap == n) {
+        out = 0;
+        return true;
+      }
       std::swap(m[swap], m[k]);
       sign = -sign;
     }
@@ -32,7 +39,8 @@ Integer Determinant(std::vector<std::vector<Integer>>& m) {
     }
     previous = m[k][k];
   }
-  return sign * m[n - 1][n - 1];
+  out = sign * m[n - 1][n - 1];
+  return true;
 }
 
 // Δ_{n−1} of a_0..a_n for n = 3, 4, 5 in closed form (the Hurwitz matrix is mostly zeros there):
@@ -135,11 +143,14 @@ bool Mul(const Integer& a, const Integer& b, Integer* out) {
 
 // The polynomial f of degree ≤ N from its values f[x] at x = 0..N, times N!, ascending, in
 // integers throughout, into `u`; f is overwritten. In T = Integer or Wide (false when a Wide
-// operation overflows).
+// operation overflows, or when `deadline` has expired: it is looked at once per pass, O(N)
+// operations, since the whole is O(N²) on numbers of thousands of digits for N in the
+// thousands).
 template <class T>
-bool Interpolate(std::vector<T>& f, int last, std::vector<T>& u) {
+bool Interpolate(std::vector<T>& f, int last, std::vector<T>& u, const Deadline& deadline) {
   // Forward differences: f[i] becomes Δ^i f(0), integers, and f(x) = Σ Δ^i f(0)·C(x, i).
   for (int level = 1; level <= last; ++level) {
+    if (deadline.expired()) return false;
     for (int i = last; i >= level; --i) {
       if (!Sub(f[static_cast<std::size_t>(i)], f[static_cast<std::size_t>(i - 1)], &f[static_cast<std::size_t>(i)])) return false;
     }
@@ -149,7 +160,7 @@ bool Interpolate(std::vector<T>& f, int last, std::vector<T>& u) {
   u.reserve(static_cast<std::size_t>(last) + 1);
   T ratio(1), t;  // ratio = N!/i!
   for (int i = last - 1; i >= 0; --i) {
-    if (!Mul(ratio, i + 1, &ratio)) return false;
+    if (deadline.expired() || !Mul(ratio, i + 1, &ratio)) return false;
     // u ← (x − i)·u + f_i·N!/i!, in place from the top: u[c] ← u[c−1] − i·u[c].
     u.emplace_back(0);
     for (std::size_t c = u.size() - 1; c >= 1; --c) {
@@ -162,6 +173,12 @@ bool Interpolate(std::vector<T>& f, int last, std::vector<T>& u) {
 }
 
 }  // namespace
+
+StatusOr<Integer> IntegerDeterminant(std::vector<std::vector<Integer>> matrix, const Deadline& deadline) {
+  Integer out;
+  if (!Determinant(matrix, out, deadline)) return deadline.Check("a determinant");
+  return out;
+}
 
 std::vector<std::vector<Rational>> HurwitzMatrix(const std::vector<Rational>& a) {
   assert(a.size() >= 2);
@@ -194,15 +211,19 @@ Rational HurwitzDeterminant(const std::vector<Rational>& a, int k) {
   }
   Integer power;
   mpz_pow_ui(power.get_mpz_t(), lcm.get_mpz_t(), static_cast<unsigned long>(k));
-  Rational det(Determinant(m), power);
+  Integer minor;
+  Determinant(m, minor, Deadline::Never());  // never expires
+  Rational det(minor, power);
   det.canonicalize();
   return det;
 }
 
-std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k, int d) {
+StatusOr<std::vector<std::vector<Integer>>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k,
+                                                          int d, const Deadline& deadline) {
   const int last = k * d;
   std::vector<std::vector<Integer>> out(ascending.size());
   for (std::size_t j = 0; j < ascending.size(); ++j) {
+    DOB_RETURN_IF_ERROR(deadline.Check("the values of a Hurwitz determinant's coefficients"));
     out[j].resize(static_cast<std::size_t>(last) + 1);  // zeros, initialised in place (no copies)
     const std::vector<Integer>& c = ascending[j];
     if (c.empty()) continue;  // the zero polynomial: zeros
@@ -234,18 +255,21 @@ std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<In
   return out;
 }
 
-std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& scaled, int k) {
+StatusOr<std::vector<Integer>> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& scaled, int k,
+                                                        const Deadline& deadline) {
   assert(k >= 1 && k <= static_cast<int>(scaled.size()) - 1);
   int d = 0;
   for (const auto& c : scaled) d = std::max(d, static_cast<int>(c.size()) - 1);
-  const std::vector<std::vector<Integer>> values = ValuesAtNodes(scaled, k, d);
+  DOB_ASSIGN_OR_RETURN(const std::vector<std::vector<Integer>> values, ValuesAtNodes(scaled, k, d, deadline));
   std::vector<const std::vector<Integer>*> pointers;
   pointers.reserve(values.size());
   for (const auto& v : values) pointers.push_back(&v);
-  return ScaledHurwitzDeterminantFromValues(pointers, k, d);
+  return ScaledHurwitzDeterminantFromValues(pointers, k, d, deadline);
 }
 
-std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values, int k, int d) {
+StatusOr<std::vector<Integer>> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values,
+                                                                  int k, int d, const Deadline& deadline) {
+  constexpr const char* kStage = "a Hurwitz determinant";
   const int n = static_cast<int>(values.size()) - 1;
   assert(k >= 1 && k <= n);
   // Values f(x) = Δ_k(x) at x = 0, 1, ..., N with N = k·d (an integer polynomial of degree ≤ N).
@@ -265,7 +289,8 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
       node(x, a);
       fits = ToWords(a, n, w) && LastHurwitzMinorWide(w, n, &f[static_cast<std::size_t>(x)]);
     }
-    if (fits && Interpolate(f, last, u)) {
+    // Small and fast (N ≤ 4·d): no deadline checks inside.
+    if (fits && Interpolate(f, last, u, Deadline::Never())) {
       std::vector<Integer> out;
       out.reserve(u.size());
       for (Wide c : u) out.push_back(FromWide(c));
@@ -276,6 +301,8 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
   std::vector<std::vector<Integer>> m;
   if (!closed_form) m.assign(static_cast<std::size_t>(k), std::vector<Integer>(static_cast<std::size_t>(k)));
   for (int x = 0; x <= last; ++x) {
+    // One check per node: a node is one minor (up to 39×39 with entries of thousands of digits).
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
     if (closed_form) {
       mpz_srcptr a[6];
       node(x, a);
@@ -293,14 +320,15 @@ std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const 
         }
       }
     }
-    f[static_cast<std::size_t>(x)] = Determinant(m);
+    if (!Determinant(m, f[static_cast<std::size_t>(x)], deadline)) return deadline.Check(kStage);
   }
   std::vector<Integer> u;
-  Interpolate(f, last, u);  // GMP: cannot fail
+  // GMP cannot overflow: false means the deadline expired.
+  if (!Interpolate(f, last, u, deadline)) return deadline.Check("the interpolation of a Hurwitz determinant");
   return u;  // N!·Δ_k, ascending
 }
 
-Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
+StatusOr<Polynomial> HurwitzDeterminant(const std::vector<Polynomial>& a, int k, const Deadline& deadline) {
   assert(k >= 1 && k < static_cast<int>(a.size()));
   int d = 0;
   for (const auto& c : a) d = std::max(d, c.degree());
@@ -317,7 +345,7 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
   }
   // Pad every coefficient to degree d so that N = k·d matches the rational degree bound.
   for (auto& c : scaled) c.resize(static_cast<std::size_t>(d) + 1);
-  std::vector<Integer> u = ScaledHurwitzDeterminant(scaled, k);
+  DOB_ASSIGN_OR_RETURN(std::vector<Integer> u, ScaledHurwitzDeterminant(scaled, k, deadline));
   // Divide by N!·L^k to get Δ_k(a) itself.
   Integer scale, factorial = 1;
   mpz_pow_ui(scale.get_mpz_t(), lcm.get_mpz_t(), static_cast<unsigned long>(k));
@@ -326,6 +354,7 @@ Polynomial HurwitzDeterminant(const std::vector<Polynomial>& a, int k) {
   std::vector<Rational> out;
   out.reserve(u.size());
   for (auto& c : u) {
+    DOB_RETURN_IF_ERROR(deadline.Check("the reduction of a Hurwitz determinant"));  // a gcd each
     Rational r(c, scale);
     r.canonicalize();
     out.push_back(std::move(r));

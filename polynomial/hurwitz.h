@@ -8,11 +8,20 @@
 // Δ_1 = a_{n-1}, Δ_2 = a_{n-1}a_{n-2} − a_n a_{n-3}, and Orlando's formula gives
 // Δ_{n−1} = (−1)^{n(n−1)/2} a_n^{n−1} ∏_{i<j}(r_i + r_j): it vanishes exactly when two roots
 // sum to zero, which is how a root reaches the imaginary axis away from the origin.
+//
+// Deadlines: the determinants with polynomial entries (in g0) are the slow part of the exact
+// path (a Δ_{39} in g0 of degree 40 coefficients is thousands of 39×39 minors of thousand-digit
+// numbers), so they take the request's Deadline (polynomial/deadline.h) and look at it between
+// nodes, between pivot steps of each minor and between passes of the interpolation: they fail
+// with DeadlineExceeded within one such step (milliseconds) of its passing. The tests on
+// numbers (IsHurwitz, Δ_k of rationals) are O(n³) at most and take none.
 #pragma once
 
 #include <vector>
 
+#include "polynomial/deadline.h"
 #include "polynomial/polynomial.h"
+#include "polynomial/status.h"
 
 namespace dob {
 
@@ -25,25 +34,39 @@ Rational HurwitzDeterminant(const std::vector<Rational>& ascending, int k);
 
 // Δ_k of a polynomial whose coefficients are themselves polynomials in one variable (g0):
 // the result is a polynomial in g0, computed exactly by evaluation at k·d+1 integer points
-// (d = the largest coefficient degree) and interpolation. Cost O(k·d · k^3).
-Polynomial HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k);
+// (d = the largest coefficient degree) and interpolation. Fails only with DeadlineExceeded
+// (see the top). Cost O(k·d · k^3).
+StatusOr<Polynomial> HurwitzDeterminant(const std::vector<Polynomial>& ascending, int k,
+                                        const Deadline& deadline = Deadline::Never());
 
 // The same for integer coefficient polynomials (each ascending in g0): N!·Δ_k with N = k·d, d the
 // longest coefficient's degree — a positive multiple, all its roots and signs Δ_k's, without
-// any rational arithmetic. For callers that only need where Δ_k vanishes.
-std::vector<Integer> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& ascending, int k);
+// any rational arithmetic. For callers that only need where Δ_k vanishes. DeadlineExceeded only.
+StatusOr<std::vector<Integer>> ScaledHurwitzDeterminant(const std::vector<std::vector<Integer>>& ascending, int k,
+                                                        const Deadline& deadline = Deadline::Never());
 
 // The values of integer polynomials (each ascending in g0, degree ≤ d) at g0 = 0, 1, …, k·d:
 // out[j][x] = ascending[j](x). With ScaledHurwitzDeterminantFromValues, callers that build
 // several polynomials from the same coefficients (the four Kharitonov polynomials of an interval
 // hull take each coefficient from one of two bounds) evaluate every coefficient once.
-std::vector<std::vector<Integer>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k, int d);
+// DeadlineExceeded only (looked at once per coefficient). Cost O(k·d²) operations each.
+StatusOr<std::vector<std::vector<Integer>>> ValuesAtNodes(const std::vector<std::vector<Integer>>& ascending, int k,
+                                                          int d, const Deadline& deadline = Deadline::Never());
 
 // ScaledHurwitzDeterminant from the coefficients' node values (values[j] for coefficient j,
 // ascending in s, each of size k·d + 1, from ValuesAtNodes with the same k and d): N!·Δ_k.
 // Cost O(N·k³ + N²) integer operations; for Δ_{n−1} with n ≤ 5 and values below 2^63 in
 // checked 128-bit arithmetic unless that overflows (then GMP, from the start: exact either way).
-std::vector<Integer> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values, int k, int d);
+// DeadlineExceeded only.
+StatusOr<std::vector<Integer>> ScaledHurwitzDeterminantFromValues(const std::vector<const std::vector<Integer>*>& values,
+                                                                  int k, int d,
+                                                                  const Deadline& deadline = Deadline::Never());
+
+// The determinant of an integer matrix (square, possibly 0×0), by fraction-free (Bareiss)
+// elimination — the minors above, and the resultants of the elimination in κ (bivariate.h).
+// DeadlineExceeded only (looked at before every pivot step). Cost O(k³) integer operations.
+StatusOr<Integer> IntegerDeterminant(std::vector<std::vector<Integer>> matrix,
+                                     const Deadline& deadline = Deadline::Never());
 
 // True iff a_n != 0 and every root of p lies in the open left half plane, decided exactly with
 // the Routh array (a zero in its first column means "not Hurwitz"), fraction-free in integers

@@ -30,7 +30,7 @@ std::vector<BatchLine> SplitBatchLines(std::string_view body) {
   return lines;
 }
 
-BatchLineRequest DecodeBatchLine(std::string_view text, const DecodeLimits& limits) {
+BatchLineRequest DecodeBatchLine(std::string_view text, const DecodeLimits& limits, const Deadline& deadline) {
   BatchLineRequest out;
   StatusOr<JsonNode> root = ParseJson(text, limits.json);
   if (!root.ok()) {
@@ -52,7 +52,7 @@ BatchLineRequest DecodeBatchLine(std::string_view text, const DecodeLimits& limi
       doc.members.erase(id);
     }
   }
-  out.request = DecodeGLowerRequest(doc, limits);
+  out.request = DecodeGLowerRequest(doc, limits, deadline);
   return out;
 }
 

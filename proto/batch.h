@@ -33,12 +33,14 @@ std::vector<BatchLine> SplitBatchLines(std::string_view body);
 
 // One decoded line: the id as JSON text ("null" when absent or unreadable) and the request, or
 // the Status the line fails with (pointer into the line, "/id" for a bad id). A line longer
-// than limits.json.max_bytes is LimitExceeded. Never throws; cost that of DecodeGLowerRequest.
+// than limits.json.max_bytes is LimitExceeded. `deadline` as for DecodeGLowerRequest. Never
+// throws; cost that of DecodeGLowerRequest.
 struct BatchLineRequest {
   std::string id_json = "null";
   StatusOr<GLowerRequest> request = InvalidArgument("not decoded");
 };
-BatchLineRequest DecodeBatchLine(std::string_view text, const DecodeLimits& limits = {});
+BatchLineRequest DecodeBatchLine(std::string_view text, const DecodeLimits& limits = {},
+                                 const Deadline& deadline = Deadline::Never());
 
 // The output line for an answered line; `result_json` is the compact g-lower response.
 std::string EncodeBatchResult(std::string_view id_json, int line, std::string_view result_json);

@@ -102,7 +102,10 @@ StatusOr<FamilyRequestMethod> DecodeMethod(const JsonNode& n) {
 
 }  // namespace
 
-StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDecodeLimits& limits) {
+StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDecodeLimits& limits,
+                                            const Deadline& deadline) {
+  constexpr const char* kStage = "the decoding of the family";
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   if (root.kind != JsonNode::Kind::kObject) return InvalidArgument("expected a JSON object, got " + Kind(root), "");
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"coefficients", "parameters", "free", "method", "margin"}));
   FamilyRequest request;
@@ -149,6 +152,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
   }
   if (parameters != nullptr) {
     for (const auto& [name, value] : parameters->members) {
+      DOB_RETURN_IF_ERROR(deadline.Check(kStage));
       const std::string pointer = "/parameters/" + JsonPointerToken(name);
       if (!IsIdentifier(name)) {
         return InvalidArgument("\"" + name + "\" is not a name: use letters, digits and _, not starting with a digit",
@@ -179,6 +183,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
   for (int i = 0; i <= degree; ++i) {
     const JsonNode& c = coefficients->items[static_cast<std::size_t>(i)];
     const std::string pointer = "/coefficients/" + std::to_string(i);
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
     switch (c.kind) {
       case JsonNode::Kind::kNumber: {
         DOB_ASSIGN_OR_RETURN(Rational v, DecodeNumber(c, pointer, number));
@@ -186,7 +191,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
         break;
       }
       case JsonNode::Kind::kString: {
-        StatusOr<MultiPolynomial> p = ParseExpression(c.text, names, expression, &work);
+        StatusOr<MultiPolynomial> p = ParseExpression(c.text, names, expression, &work, deadline);
         if (!p.ok()) return Status(p.status().code(), p.status().message(), pointer);
         descending.push_back(Embed(*p, problem.free.has_value(), num_variables));
         break;
@@ -212,9 +217,11 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
   return request;
 }
 
-StatusOr<FamilyRequest> DecodeFamilyRequest(std::string_view body, const FamilyDecodeLimits& limits) {
+StatusOr<FamilyRequest> DecodeFamilyRequest(std::string_view body, const FamilyDecodeLimits& limits,
+                                            const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check("the decoding of the family"));
   DOB_ASSIGN_OR_RETURN(JsonNode root, ParseJson(body, limits.decode.json));
-  return DecodeFamilyRequest(root, limits);
+  return DecodeFamilyRequest(root, limits, deadline);
 }
 
 }  // namespace dob

@@ -30,7 +30,10 @@
 // expression is parsed; each expression within ExpressionLimits (its text within
 // limits.number.max_length characters, its numbers within limits.number), and all of them
 // together within one ExpressionLimits::max_work (about 0.3 s of expansion per request at the
-// default), so many costly expressions cannot add up outside the analysis deadline. Never throws.
+// default), so many costly expressions cannot add up outside the analysis deadline. `deadline`
+// (the request's, polynomial/deadline.h) is looked at before parsing, before every parameter and
+// coefficient, and inside each expression's expansion (ParseExpression): DeadlineExceeded within
+// a few milliseconds of its passing. Never throws.
 // Cost: linear in the body plus the expansion of the expressions (bounded by ExpressionLimits).
 #pragma once
 
@@ -56,7 +59,9 @@ struct FamilyRequest {
   bool margin = false;
 };
 
-StatusOr<FamilyRequest> DecodeFamilyRequest(std::string_view body, const FamilyDecodeLimits& limits = {});
-StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDecodeLimits& limits = {});
+StatusOr<FamilyRequest> DecodeFamilyRequest(std::string_view body, const FamilyDecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
+StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

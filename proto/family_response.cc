@@ -16,10 +16,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The same forms as the g-lower response's *_exact fields.
-std::pair<double, json> ExactForms(const AlgebraicNumber& x) {
-  detail::ExactForms forms = detail::ComputeExactForms(x);
-  return {forms.value, std::move(forms.exact)};
+// The same forms as the g-lower response's *_exact fields, under the request's deadline.
+StatusOr<std::pair<double, json>> ExactForms(const AlgebraicNumber& x, const Deadline& deadline) {
+  DOB_ASSIGN_OR_RETURN(detail::ExactForms forms, detail::ComputeExactForms(x, deadline));
+  return std::pair<double, json>(forms.value, std::move(forms.exact));
 }
 
 // The conditions' descriptions without the loop label the solvers attach (a family has no
@@ -65,13 +65,18 @@ json WitnessJson(const Witness& w, const std::optional<Rational>& free_value, bo
   return out;
 }
 
-json StableSetJson(const std::vector<FreeInterval>& set, bool single_member) {
+// DeadlineExceeded when the deadline passes during an endpoint's refinement.
+StatusOr<json> StableSetJson(const std::vector<FreeInterval>& set, bool single_member, const Deadline& deadline) {
   json out = json::array();
   for (const auto& iv : set) {
     json e;
     std::optional<std::pair<double, json>> from, to;
-    if (iv.from) from = ExactForms(iv.from->value);
-    if (iv.to) to = ExactForms(iv.to->value);
+    if (iv.from) {
+      DOB_ASSIGN_OR_RETURN(from, ExactForms(iv.from->value, deadline));
+    }
+    if (iv.to) {
+      DOB_ASSIGN_OR_RETURN(to, ExactForms(iv.to->value, deadline));
+    }
     e["from"] = from ? json(from->first) : json(nullptr);
     e["to"] = to ? json(to->first) : json(nullptr);
     e["from_closed"] = iv.from_closed;
@@ -123,7 +128,9 @@ json MarginJson(const Margin& m) {
 
 }  // namespace
 
-std::string EncodeFamilyResult(const FamilyResult& r, int indent) {
+StatusOr<std::string> EncodeFamilyResult(const FamilyResult& r, int indent, const Deadline& deadline) {
+  constexpr const char* kStage = "the encoding of the response";
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   json out;
   out["robustly_stable"] = r.robustly_stable ? json(*r.robustly_stable) : json(nullptr);
   out["structure"] = FamilyStructureName(r.structure);
@@ -133,7 +140,11 @@ std::string EncodeFamilyResult(const FamilyResult& r, int indent) {
   out["witness"] = r.witness ? WitnessJson(*r.witness, r.witness_free_value, r.has_free) : json(nullptr);
   out["free"] = r.has_free ? json{{"name", r.free_name}, {"range", json::array({Optional(r.free_min), Optional(r.free_max)})}}
                            : json(nullptr);
-  out["stable_set"] = r.has_stable_set() ? StableSetJson(r.stable_set, r.family.parameters.empty()) : json(nullptr);
+  if (r.has_stable_set()) {
+    DOB_ASSIGN_OR_RETURN(out["stable_set"], StableSetJson(r.stable_set, r.family.parameters.empty(), deadline));
+  } else {
+    out["stable_set"] = nullptr;
+  }
   if (r.search) out["search"] = SearchJson(*r.search, r);
   if (r.margin_requested) out["margin"] = r.margin ? MarginJson(*r.margin) : json(nullptr);
   out["degree"] = r.family.degree();
@@ -153,6 +164,7 @@ std::string EncodeFamilyResult(const FamilyResult& r, int indent) {
   out["notes"] = r.notes;
   out["critical_points"] = r.critical_points;
   out["elapsed_ms"] = r.elapsed_ms;
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

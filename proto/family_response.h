@@ -38,6 +38,10 @@
 
 namespace dob {
 
-std::string EncodeFamilyResult(const FamilyResult& result, int indent = -1);
+// The stable set's exact forms refine each end to 1e-32 (seconds for a root of a high-degree
+// condition), under `deadline` (the request's, polynomial/deadline.h): DeadlineExceeded (→ 504)
+// once it passes, no partial body. Cost: one refinement per end, linear in the result otherwise.
+StatusOr<std::string> EncodeFamilyResult(const FamilyResult& result, int indent = -1,
+                                         const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

@@ -28,9 +28,12 @@ StatusOr<CoefficientRange> DecodeCoefficient(const JsonNode& n, const std::strin
   return CoefficientRange{std::move(v), std::move(copy)};
 }
 
-// A descending coefficient list → ascending ranges.
+constexpr const char* kStage = "the decoding of the request";
+
+// A descending coefficient list → ascending ranges. The deadline is looked at per coefficient
+// (a number may have 10,000 digits).
 StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const std::string& pointer,
-                                                        const DecodeLimits& limits) {
+                                                        const DecodeLimits& limits, const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, pointer,
                                   "an array of coefficients in descending powers of s"));
   if (n.items.empty()) return InvalidArgument("the coefficient list is empty", pointer);
@@ -40,6 +43,7 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
   const std::size_t size = n.items.size();
   u.ascending.resize(size);
   for (std::size_t i = 0; i < size; ++i) {
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
     DOB_ASSIGN_OR_RETURN(CoefficientRange c, DecodeCoefficient(n.items[i], pointer + "/" + std::to_string(i), limits));
     CoefficientRange& place = u.ascending[size - 1 - i];
     place.lo = std::move(c.lo);  // move assignment swaps: no allocation
@@ -50,8 +54,8 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
 
 // An exact polynomial (no intervals), with a non-zero leading coefficient.
 StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
-                                           const char* why_exact) {
-  DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits));
+                                           const char* why_exact, const Deadline& deadline) {
+  DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits, deadline));
   std::vector<Rational> a;
   a.reserve(u.ascending.size());
   for (int k = 0; k <= u.degree(); ++k) {
@@ -72,30 +76,30 @@ StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string&
   return p;
 }
 
-StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits) {
+StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/plant", "an object {\"numerator\", \"denominator\"}"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/plant", {"numerator", "denominator"}));
   Plant plant;
   DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/plant", "numerator"));
-  DOB_ASSIGN_OR_RETURN(plant.numerator, DecodeUncertainPolynomial(*num, "/plant/numerator", limits));
+  DOB_ASSIGN_OR_RETURN(plant.numerator, DecodeUncertainPolynomial(*num, "/plant/numerator", limits, deadline));
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/plant", "denominator"));
-  DOB_ASSIGN_OR_RETURN(plant.denominator, DecodeUncertainPolynomial(*den, "/plant/denominator", limits));
+  DOB_ASSIGN_OR_RETURN(plant.denominator, DecodeUncertainPolynomial(*den, "/plant/denominator", limits, deadline));
   return plant;
 }
 
-StatusOr<NominalModel> DecodeNominal(const JsonNode& n, const DecodeLimits& limits) {
+StatusOr<NominalModel> DecodeNominal(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/nominal", "an object {\"numerator\", \"denominator\"}"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/nominal", {"numerator", "denominator"}));
   const char* why = "the nominal model Gn is what the DOb inverts, so it must be exact";
   NominalModel nominal;
   DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/nominal", "numerator"));
-  DOB_ASSIGN_OR_RETURN(nominal.numerator, DecodeExactPolynomial(*num, "/nominal/numerator", limits, why));
+  DOB_ASSIGN_OR_RETURN(nominal.numerator, DecodeExactPolynomial(*num, "/nominal/numerator", limits, why, deadline));
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/nominal", "denominator"));
-  DOB_ASSIGN_OR_RETURN(nominal.denominator, DecodeExactPolynomial(*den, "/nominal/denominator", limits, why));
+  DOB_ASSIGN_OR_RETURN(nominal.denominator, DecodeExactPolynomial(*den, "/nominal/denominator", limits, why, deadline));
   return nominal;
 }
 
-StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& limits) {
+StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/controller",
                                   "an object {\"pid\": {...}} or {\"numerator\", \"denominator\"}"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/controller", {"pid", "numerator", "denominator"}));
@@ -125,9 +129,9 @@ StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& lim
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/controller", "denominator"));
   {
     // The numerator may be zero only in the degenerate sense of "no controller": reject it clearly.
-    DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why));
+    DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why, deadline));
   }
-  StatusOr<Polynomial> d = DecodeExactPolynomial(*den, "/controller/denominator", limits, why);
+  StatusOr<Polynomial> d = DecodeExactPolynomial(*den, "/controller/denominator", limits, why, deadline);
   if (!d.ok()) {
     if (d.status().message() == "the polynomial is zero") {
       return InvalidArgument("the controller denominator is zero: C(s) would be undefined", "/controller/denominator");
@@ -196,12 +200,14 @@ StatusOr<std::optional<int>> DecodePlots(const JsonNode& n, const DecodeLimits& 
 }
 
 // An array of at most 100 bandwidths g0 > 0 (exact numbers).
-StatusOr<std::vector<Rational>> DecodeBandwidths(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits) {
+StatusOr<std::vector<Rational>> DecodeBandwidths(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
+                                                 const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, pointer, "an array of bandwidths g0 > 0"));
   if (n.items.size() > 100) return LimitExceeded("at most 100 bandwidths in " + pointer.substr(1), pointer);
   std::vector<Rational> out;
   for (std::size_t i = 0; i < n.items.size(); ++i) {
     const std::string item = pointer + "/" + std::to_string(i);
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
     DOB_ASSIGN_OR_RETURN(Rational g0, DecodeNumber(n.items[i], item, limits.number));
     if (g0 <= 0) return InvalidArgument("a bandwidth g0 must be positive", item);
     out.push_back(g0);
@@ -228,16 +234,17 @@ StatusOr<std::vector<Loop>> DecodeRequire(const JsonNode& n) {
 
 }  // namespace
 
-StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits) {
+StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   DOB_RETURN_IF_ERROR(RequireKind(root, JsonNode::Kind::kObject, "", "a JSON object"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"plant", "nominal", "controller", "dob", "method", "require", "at_g0", "margins", "cross_check", "plots"}));
   GLowerRequest r;
   DOB_ASSIGN_OR_RETURN(const JsonNode* plant, RequiredMember(root, "", "plant"));
-  DOB_ASSIGN_OR_RETURN(r.problem.plant, DecodePlant(*plant, limits));
+  DOB_ASSIGN_OR_RETURN(r.problem.plant, DecodePlant(*plant, limits, deadline));
   DOB_ASSIGN_OR_RETURN(const JsonNode* nominal, RequiredMember(root, "", "nominal"));
-  DOB_ASSIGN_OR_RETURN(r.problem.nominal, DecodeNominal(*nominal, limits));
+  DOB_ASSIGN_OR_RETURN(r.problem.nominal, DecodeNominal(*nominal, limits, deadline));
   DOB_ASSIGN_OR_RETURN(const JsonNode* controller, RequiredMember(root, "", "controller"));
-  DOB_ASSIGN_OR_RETURN(r.problem.controller, DecodeController(*controller, limits));
+  DOB_ASSIGN_OR_RETURN(r.problem.controller, DecodeController(*controller, limits, deadline));
   if (const JsonNode* dob = root.Find("dob")) {
     DOB_ASSIGN_OR_RETURN(r.problem.dob, DecodeDob(*dob, limits));
   }
@@ -248,7 +255,7 @@ StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLi
     DOB_ASSIGN_OR_RETURN(r.problem.require, DecodeRequire(*require));
   }
   if (const JsonNode* at = root.Find("at_g0")) {
-    DOB_ASSIGN_OR_RETURN(r.at_g0, DecodeBandwidths(*at, "/at_g0", limits));
+    DOB_ASSIGN_OR_RETURN(r.at_g0, DecodeBandwidths(*at, "/at_g0", limits, deadline));
   }
   if (const JsonNode* cross = root.Find("cross_check")) {
     if (cross->kind != JsonNode::Kind::kBool) return InvalidArgument("expected true or false", "/cross_check");
@@ -261,14 +268,15 @@ StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLi
     DOB_RETURN_IF_ERROR(RequireKind(*margins, JsonNode::Kind::kObject, "/margins", "an object {\"g0\": [...]}"));
     DOB_RETURN_IF_ERROR(OnlyKnownMembers(*margins, "/margins", {"g0"}));
     DOB_ASSIGN_OR_RETURN(const JsonNode* g0, RequiredMember(*margins, "/margins", "g0"));
-    DOB_ASSIGN_OR_RETURN(r.margins_g0, DecodeBandwidths(*g0, "/margins/g0", limits));
+    DOB_ASSIGN_OR_RETURN(r.margins_g0, DecodeBandwidths(*g0, "/margins/g0", limits, deadline));
   }
   return r;
 }
 
-StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits) {
+StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   DOB_ASSIGN_OR_RETURN(JsonNode root, ParseJson(body, limits.json));
-  return DecodeGLowerRequest(root, limits);
+  return DecodeGLowerRequest(root, limits, deadline);
 }
 
 }  // namespace dob

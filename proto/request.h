@@ -30,10 +30,15 @@ struct DecodeLimits {
 
 // Decodes a POST /v1/g-lower body. InvalidArgument/LimitExceeded with the field's pointer on
 // bad input; never throws. Semantic checks that need the whole problem (coprime nominal model,
-// degree limit, ...) are left to Analyze(), which reports them with pointers too.
-StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits = {});
+// degree limit, ...) are left to Analyze(), which reports them with pointers too. `deadline`
+// (the request's, polynomial/deadline.h) is looked at before parsing and before every
+// coefficient and bandwidth (a number may have 10,000 digits): DeadlineExceeded once it passed.
+// Cost linear in the body (ParseJson) plus the numbers' conversion.
+StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
 
 // The same from an already parsed document.
-StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits = {});
+StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

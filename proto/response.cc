@@ -61,13 +61,30 @@ json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
 }
 
 // Builds one response. The same endpoint appears several times (g_lower, its loop, the
-// stable sets), so each number's forms are computed once per response.
+// stable sets), so each number's forms are computed once per response. The refinements run
+// under the request's deadline; the first failure is kept (status()) and every number after it
+// gets placeholder forms, so the JSON built so far is thrown away by the caller, never sent.
 class ResponseWriter {
  public:
-  const Forms& ExactForms(const AlgebraicNumber& x) { return memo_.Of(x).forms; }
+  explicit ResponseWriter(const Deadline& deadline) : deadline_(deadline) {}
+
+  const Forms& ExactForms(const AlgebraicNumber& x) {
+    const detail::ExactFormsMemo::Entry* e = Entry(x);
+    return e != nullptr ? e->forms : kPlaceholder.forms;
+  }
 
   // `x` refined to 1e-32 (its decimal forms are then cheap): the summary line's 13 digits.
-  const AlgebraicNumber& Refined(const AlgebraicNumber& x) { return memo_.Of(x).refined; }
+  const AlgebraicNumber& Refined(const AlgebraicNumber& x) {
+    const detail::ExactFormsMemo::Entry* e = Entry(x);
+    return e != nullptr ? e->refined : kPlaceholder.refined;
+  }
+
+  // OK, or the first deadline failure; looked at between the parts of the response too.
+  const Status& status() const { return status_; }
+  bool Check(const char* stage) {
+    if (status_.ok()) status_ = deadline_.Check(stage);
+    return status_.ok();
+  }
 
   json StableSetJson(const StableSetInG0& set) {
     json out = json::array();
@@ -96,6 +113,20 @@ class ResponseWriter {
   json LoopJson(const LoopAnalysis& l);
 
  private:
+  const detail::ExactFormsMemo::Entry* Entry(const AlgebraicNumber& x) {
+    if (!status_.ok()) return nullptr;
+    StatusOr<const detail::ExactFormsMemo::Entry*> e = memo_.Of(x, deadline_);
+    if (!e.ok()) {
+      status_ = e.status();
+      return nullptr;
+    }
+    return *e;
+  }
+
+  static inline const detail::ExactFormsMemo::Entry kPlaceholder{AlgebraicNumber(), AlgebraicNumber(),
+                                                                   Forms{0, json(nullptr)}};
+  const Deadline& deadline_;
+  Status status_;
   detail::ExactFormsMemo memo_;
 };
 
@@ -254,8 +285,10 @@ json PlotsJson(const AnalysisResult& r, const PlotData& p) {
               {"stable_set", sets}};
 }
 
-std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* plots) {
-  ResponseWriter writer;
+StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* plots, const Deadline& deadline) {
+  constexpr const char* kStage = "the encoding of the response";
+  ResponseWriter writer(deadline);
+  if (!writer.Check(kStage)) return writer.status();
   json out = ObjectFor(16);
   if (r.inner.method == Method::kNumeric) {
     out["g_lower"] = r.numeric_g_lower ? json(*r.numeric_g_lower) : json(nullptr);
@@ -277,7 +310,9 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
   out["conservative"] = conservative;
   json loops = ObjectFor(2);
   loops["inner"] = writer.LoopJson(r.inner);
+  if (!writer.Check(kStage)) return writer.status();
   loops["outer"] = writer.LoopJson(r.outer);
+  if (!writer.Check(kStage)) return writer.status();
   out["loops"] = std::move(loops);
   if (!r.at_g0.empty()) {
     json at = json::array();
@@ -302,10 +337,14 @@ std::string EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* 
     out["margins"] = std::move(margins);
     out["margins_numeric"] = true;
   }
-  if (plots) out["plots"] = PlotsJson(r, *plots);
+  if (plots) {
+    if (!writer.Check(kStage)) return writer.status();
+    out["plots"] = PlotsJson(r, *plots);
+  }
   out["warnings"] = r.warnings;
   out["summary"] = r.Summary(r.g_lower && r.inner.method != Method::kNumeric ? &writer.Refined(r.g_lower->value) : nullptr);
   out["elapsed_ms"] = r.elapsed_ms;
+  if (!writer.Check(kStage)) return writer.status();
   return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "polynomial/deadline.h"
 #include "polynomial/status.h"
 #include "solvers/analyze.h"
 #include "solvers/plots.h"
@@ -23,7 +24,12 @@ namespace dob {
 // The response body for a successful analysis (compact JSON, no trailing newline).
 // `indent` < 0: compact; otherwise pretty-printed with that many spaces.
 // `plots`, when given, becomes the "plots" member (columns t, x, y per curve; README "Plots").
-std::string EncodeAnalysis(const AnalysisResult& result, int indent = -1, const PlotData* plots = nullptr);
+// The exact forms refine every endpoint to 1e-32, which for a root of a high-degree condition
+// takes long, so it runs under `deadline` (the request's, polynomial/deadline.h), looked at
+// inside each refinement and between the parts: DeadlineExceeded (→ 504) once it passes, no
+// partial body. Cost: one refinement per distinct endpoint, linear in the result otherwise.
+StatusOr<std::string> EncodeAnalysis(const AnalysisResult& result, int indent = -1, const PlotData* plots = nullptr,
+                                     const Deadline& deadline = Deadline::Never());
 
 // HTTP status for a Status code — the one table: InvalidArgument 400, LimitExceeded 422
 // (413 is the server's answer to an oversized body), Unsupported 422, DeadlineExceeded 504,

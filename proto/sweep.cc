@@ -183,13 +183,14 @@ json ValueJson(const SweepValue& v) { return json{{"value", v.text}, {"value_num
 const JsonNode* FindByPointer(const JsonNode& root, std::string_view pointer) { return Resolve(root, pointer); }
 JsonNode* FindByPointer(JsonNode& root, std::string_view pointer) { return Resolve(root, pointer); }
 
-StatusOr<SweepRequest> DecodeSweepRequest(std::string_view body, const DecodeLimits& limits) {
+StatusOr<SweepRequest> DecodeSweepRequest(std::string_view body, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check("the decoding of the sweep"));
   DOB_ASSIGN_OR_RETURN(JsonNode root, ParseJson(body, limits.json));
   DOB_RETURN_IF_ERROR(RequireKind(root, JsonNode::Kind::kObject, "", "a JSON object {\"base\", \"vary\"}"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"base", "vary"}));
   DOB_ASSIGN_OR_RETURN(const JsonNode* base, RequiredMember(root, "", "base"));
   DOB_RETURN_IF_ERROR(RequireKind(*base, JsonNode::Kind::kObject, "/base", "a POST /v1/g-lower request object"));
-  StatusOr<GLowerRequest> decoded = DecodeGLowerRequest(*base, limits);
+  StatusOr<GLowerRequest> decoded = DecodeGLowerRequest(*base, limits, deadline);
   if (!decoded.ok()) return decoded.status().WithFieldPrefix("/base");
   for (const char* unreported : {"at_g0", "margins", "cross_check", "plots"}) {
     if (base->Find(unreported) != nullptr) {
@@ -233,18 +234,20 @@ StatusOr<SweepRequest> DecodeSweepRequest(std::string_view body, const DecodeLim
   return out;
 }
 
-StatusOr<GLowerRequest> DecodeSweepPoint(const SweepRequest& sweep, const SweepValue& value, const DecodeLimits& limits) {
+StatusOr<GLowerRequest> DecodeSweepPoint(const SweepRequest& sweep, const SweepValue& value, const DecodeLimits& limits,
+                                         const Deadline& deadline) {
   JsonNode doc = sweep.base;
   JsonNode* target = FindByPointer(doc, sweep.path);
   if (target == nullptr) return InternalError("the sweep path vanished from base");
   target->text = ToString(value.value);  // exact; every numeric field is read by ParseRational
-  StatusOr<GLowerRequest> request = DecodeGLowerRequest(doc, limits);
+  StatusOr<GLowerRequest> request = DecodeGLowerRequest(doc, limits, deadline);
   if (!request.ok()) return request.status().WithFieldPrefix("/base");
   return request;
 }
 
 // The top-level bound, stable set and exactness of a result, as in the g-lower response.
-std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
+StatusOr<std::string> EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check("the encoding of a sweep point"));
   json out = ValueJson(value);
   if (r.inner.method == Method::kNumeric) {
     out["g_lower"] = r.numeric_g_lower ? json(*r.numeric_g_lower) : json(nullptr);
@@ -255,14 +258,21 @@ std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r) {
   } else {
     detail::ExactFormsMemo memo;
     std::optional<detail::ExactForms> g;
-    if (r.g_lower) g = memo.Of(r.g_lower->value).forms;
+    if (r.g_lower) {
+      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* e, memo.Of(r.g_lower->value, deadline));
+      g = e->forms;
+    }
     out["g_lower"] = g ? json(g->value) : json(nullptr);
     out["g_lower_exact"] = g ? g->exact : json(nullptr);
     json set = json::array();
     for (const auto& iv : r.set.intervals) {
-      detail::ExactForms from = memo.Of(iv.from.value).forms;
+      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* from_entry, memo.Of(iv.from.value, deadline));
+      const detail::ExactForms& from = from_entry->forms;
       std::optional<detail::ExactForms> to;
-      if (iv.to) to = memo.Of(iv.to->value).forms;
+      if (iv.to) {
+        DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* to_entry, memo.Of(iv.to->value, deadline));
+        to = to_entry->forms;
+      }
       set.push_back(json{{"from", from.value},
                          {"to", to ? json(to->value) : json(nullptr)},
                          {"from_exact", from.exact},

@@ -53,17 +53,21 @@ struct SweepRequest {
 };
 
 // Decodes and checks a POST /v1/sweep body (the whole of it: base, path, grid). InvalidArgument /
-// LimitExceeded with the pointer of the field; never throws. Cost: parsing plus one decode of
-// base plus the grid (linear in its size).
-StatusOr<SweepRequest> DecodeSweepRequest(std::string_view body, const DecodeLimits& limits = {});
+// LimitExceeded with the pointer of the field; never throws. `deadline` as for
+// DecodeGLowerRequest. Cost: parsing plus one decode of base plus the grid (linear in its size).
+StatusOr<SweepRequest> DecodeSweepRequest(std::string_view body, const DecodeLimits& limits = {},
+                                          const Deadline& deadline = Deadline::Never());
 
 // The g-lower request of one point: `base` with `value` written at `path`, decoded. Errors
-// point below "/base". Cost: one copy of the base document and one decode.
+// point below "/base". `deadline` as for DecodeGLowerRequest. Cost: one copy of the base
+// document and one decode.
 StatusOr<GLowerRequest> DecodeSweepPoint(const SweepRequest& sweep, const SweepValue& value,
-                                         const DecodeLimits& limits = {});
+                                         const DecodeLimits& limits = {}, const Deadline& deadline = Deadline::Never());
 
-// One point of the response (compact JSON object text).
-std::string EncodeSweepPoint(const SweepValue& value, const AnalysisResult& result);
+// One point of the response (compact JSON object text). The exact forms are refined under
+// `deadline` (as EncodeAnalysis): DeadlineExceeded once it passes.
+StatusOr<std::string> EncodeSweepPoint(const SweepValue& value, const AnalysisResult& result,
+                                       const Deadline& deadline = Deadline::Never());
 std::string EncodeSweepPointError(const SweepValue& value, std::string_view problem_json);
 
 // The response: `points` are EncodeSweepPoint/EncodeSweepPointError texts in order.

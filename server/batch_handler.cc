@@ -49,7 +49,7 @@ std::string AnswerBatchLine(const BatchLine& line, const ServiceConfig& config, 
                                                           std::to_string(config.decode.json.max_bytes)),
                                             413));
     }
-    BatchLineRequest decoded = DecodeBatchLine(line.text, config.decode);
+    BatchLineRequest decoded = DecodeBatchLine(line.text, config.decode, deadline);
     if (!decoded.request.ok()) {
       return EncodeBatchError(decoded.id_json, line.number, EncodeProblem(decoded.request.status()));
     }

@@ -16,12 +16,14 @@ HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, const
                                       std::to_string(config.decode.json.max_bytes)),
                         413);
   }
-  StatusOr<FamilyRequest> request = DecodeFamilyRequest(body, {config.decode, config.analysis.limits, {}});
+  StatusOr<FamilyRequest> request = DecodeFamilyRequest(body, {config.decode, config.analysis.limits, {}}, deadline);
   if (!request.ok()) return ProblemReply(request.status());
   FamilyOptions options{config.analysis.limits, deadline, request->method, request->margin, {}};
   StatusOr<FamilyResult> result = AnalyzeFamily(request->problem, options);
   if (!result.ok()) return ProblemReply(result.status());
-  return {200, kJsonContentType, EncodeFamilyResult(*result, pretty ? 2 : -1)};
+  StatusOr<std::string> encoded = EncodeFamilyResult(*result, pretty ? 2 : -1, deadline);
+  if (!encoded.ok()) return ProblemReply(encoded.status());
+  return {200, kJsonContentType, std::move(encoded).value()};
 }
 
 }  // namespace dob

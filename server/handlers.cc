@@ -1,5 +1,8 @@
 #include "server/handlers.h"
 
+#include <optional>
+#include <utility>
+
 #include "proto/response.h"
 
 namespace dob {
@@ -30,7 +33,7 @@ HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, const
                                       std::to_string(config.decode.json.max_bytes)),
                         413);
   }
-  StatusOr<GLowerRequest> request = DecodeGLowerRequest(body, config.decode);
+  StatusOr<GLowerRequest> request = DecodeGLowerRequest(body, config.decode, deadline);
   if (!request.ok()) return ProblemReply(request.status());
   return HandleGLowerRequest(*request, config, deadline, pretty);
 }
@@ -49,16 +52,20 @@ HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig&
                               bool pretty) {
   StatusOr<AnalysisResult> result = Analyze(request.problem, AnalysisOptionsFor(request, config, deadline));
   if (!result.ok()) return ProblemReply(result.status());
+  std::optional<PlotData> plots;
   if (request.plots) {
     PlotOptions plot_options;
     plot_options.point_budget = *request.plots;
     for (const auto& list : {request.at_g0, request.margins_g0}) {
       for (const Rational& g0 : list) plot_options.at_g0.push_back(ToDouble(g0));
     }
-    const PlotData plots = MakePlots(*result, plot_options);
-    return {200, kJsonContentType, EncodeAnalysis(*result, pretty ? 2 : -1, &plots)};
+    StatusOr<PlotData> made = MakePlots(*result, plot_options, deadline);
+    if (!made.ok()) return ProblemReply(made.status());
+    plots = std::move(made).value();
   }
-  return {200, kJsonContentType, EncodeAnalysis(*result, pretty ? 2 : -1)};
+  StatusOr<std::string> body = EncodeAnalysis(*result, pretty ? 2 : -1, plots ? &*plots : nullptr, deadline);
+  if (!body.ok()) return ProblemReply(body.status());
+  return {200, kJsonContentType, std::move(body).value()};
 }
 
 HttpReply HandleHealth() { return {200, kJsonContentType, R"({"status":"ok"})"}; }

@@ -14,11 +14,13 @@ namespace dob {
 std::string AnswerSweepPoint(const SweepRequest& sweep, const SweepValue& value, const ServiceConfig& config,
                              const Deadline& deadline) {
   try {
-    StatusOr<GLowerRequest> request = DecodeSweepPoint(sweep, value, config.decode);
+    StatusOr<GLowerRequest> request = DecodeSweepPoint(sweep, value, config.decode, deadline);
     if (!request.ok()) return EncodeSweepPointError(value, EncodeProblem(request.status()));
     StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptionsFor(*request, config, deadline));
     if (!result.ok()) return EncodeSweepPointError(value, EncodeProblem(result.status()));
-    return EncodeSweepPoint(value, *result);
+    StatusOr<std::string> point = EncodeSweepPoint(value, *result, deadline);
+    if (!point.ok()) return EncodeSweepPointError(value, EncodeProblem(point.status()));
+    return std::move(point).value();
   } catch (const std::exception& e) {
     return EncodeSweepPointError(value, EncodeProblem(InternalError(std::string("internal fault: ") + e.what()), 500));
   } catch (...) {
@@ -37,7 +39,7 @@ HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, const 
                                       std::to_string(config.decode.json.max_bytes)),
                         413);
   }
-  StatusOr<SweepRequest> sweep = DecodeSweepRequest(body, config.decode);
+  StatusOr<SweepRequest> sweep = DecodeSweepRequest(body, config.decode, deadline);
   if (!sweep.ok()) return ProblemReply(sweep.status());
   std::vector<std::string> points;
   points.reserve(sweep->values.size());

@@ -38,8 +38,8 @@ Status AnalysisOptions::Validate() const {
 
 namespace {
 
-// ω of the root pair that reaches the imaginary axis at g_lower (numeric).
-void AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b) {
+// ω of the root pair that reaches the imaginary axis at g_lower (numeric). DeadlineExceeded only.
+Status AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b, const Deadline& deadline) {
   std::optional<Rational> g0;
   for (auto& c : b.conditions) {
     // Vertex and edge evidence (the Edge theorem) carries ω; the Kharitonov path stays as lean
@@ -48,10 +48,11 @@ void AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b) {
         c.source == BoundaryCondition::Source::kKharitonov) {
       continue;
     }
+    DOB_RETURN_IF_ERROR(deadline.Check("the crossing frequencies"));
     if (!g0) {
       // A frequency shown to 6 digits needs g0 to about 1e-9 only.
       AlgebraicNumber near = b.value;
-      near.RefineToWidth(Rational(1, 1000000000));
+      DOB_RETURN_IF_ERROR(near.RefineToWidth(Rational(1, 1000000000), deadline));
       g0 = (near.lower() + near.upper()) / 2;
     }
     std::optional<std::vector<Rational>> member = BoundaryMember(f, c, *g0);
@@ -66,6 +67,7 @@ void AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b) {
     }
     if (best > 0) c.omega = best;
   }
+  return Status::Ok();
 }
 
 StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops& loops, const DobProblem& problem,
@@ -77,6 +79,7 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
   a.common_factor = loop_family.common_factor;
   a.common_factor_hurwitz = loop_family.common_factor_hurwitz;
   a.structure = ClassifyStructure(a.family);
+  DOB_RETURN_IF_ERROR(deadline.Check("the classification of the families"));
   const std::string name = LoopName(a.loop);
 
   if (a.structure != FamilyStructure::kInterval && a.structure != FamilyStructure::kAffine) {
@@ -118,6 +121,7 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
   if (a.method == Method::kNumeric) {
     a.exact = false;
     DOB_ASSIGN_OR_RETURN(PreparedMargin prepared, PrepareMargin(a.family));
+    // O(100) margin evaluations of O(grid·degree·parameters) flops: milliseconds at the limits.
     a.numeric = NumericGLower(prepared, numeric);
     DOB_RETURN_IF_ERROR(deadline.Check("the numeric bound"));
     if (!a.numeric->g_lower) {
@@ -144,7 +148,7 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
     a.pieces = k.pieces;
   }
   if (!a.set.empty() && !a.set.intervals.back().to) {
-    AttachCrossingFrequencies(a.family, a.set.intervals.back().from);
+    DOB_RETURN_IF_ERROR(AttachCrossingFrequencies(a.family, a.set.intervals.back().from, deadline));
   }
   if (const Boundary* bound = a.set.LowerBound()) a.g_lower = *bound;
   const std::optional<std::pair<Rational, Rational>> lead = FixedLeadingRange(a.family);
@@ -207,14 +211,17 @@ Margin LoopMargin(const LoopAnalysis& l, const Rational& g0) {
   return RobustnessMargin(*prepared, ToDouble(g0));
 }
 
-// The numeric cross-check of one loop's bound (AnalysisOptions::cross_check).
-void CrossCheck(LoopAnalysis& l, const NumericBoundOptions& numeric) {
+// The numeric cross-check of one loop's bound (AnalysisOptions::cross_check). DeadlineExceeded
+// when the deadline passes during it (a cut-short check is no check); other failures of the
+// optimisers become the note.
+Status CrossCheck(LoopAnalysis& l, const NumericBoundOptions& numeric, const Deadline& deadline) {
   StatusOr<PreparedMargin> prepared = PrepareMargin(l.family);
   if (l.never_stable || !prepared.ok()) {
     l.cross_check_note = "nothing to cross-check: the loop is not robustly stable for any g0";
-    return;
+    return Status::Ok();
   }
   const NumericBound bound = l.numeric ? *l.numeric : NumericGLower(*prepared, numeric);
+  DOB_RETURN_IF_ERROR(deadline.Check("the numeric bound of the cross-check"));
   MinG0Result brent;
   brent.solver = "brent:margin";
   brent.g0 = bound.g_lower;
@@ -229,12 +236,16 @@ void CrossCheck(LoopAnalysis& l, const NumericBoundOptions& numeric) {
   }
   brent.message = message.str();
   l.cross_check.push_back(brent);
-  StatusOr<std::vector<MinG0Result>> optimised = MinimumStableG0(*prepared, bound, numeric);
+  MinG0Options options;
+  options.deadline = deadline;
+  StatusOr<std::vector<MinG0Result>> optimised = MinimumStableG0(*prepared, bound, numeric, options);
   if (!optimised.ok()) {
+    if (optimised.status().code() == StatusCode::kDeadlineExceeded) return optimised.status();
     l.cross_check_note = "NLopt and Ipopt not run: " + optimised.status().message();
-    return;
+    return Status::Ok();
   }
   for (auto& m : *optimised) l.cross_check.push_back(std::move(m));
+  return Status::Ok();
 }
 
 bool LoopContains(const LoopAnalysis& l, const Rational& g0) {
@@ -259,7 +270,7 @@ std::string NumericSetText(const std::vector<NumericInterval>& set) {
   return out.str();
 }
 
-StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0) {
+StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0, const Deadline& deadline) {
   LoopAtG0 out;
   out.robustly_stable = LoopContains(l, g0);
   if (out.robustly_stable) return out;
@@ -267,7 +278,7 @@ StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0) {
     if (!l.notes.empty()) out.reason = l.notes.front();
   }
   if (!l.common_factor_hurwitz) return out;
-  DOB_ASSIGN_OR_RETURN(out.witness, FindWitness(l.family, g0, l.structure == FamilyStructure::kInterval));
+  DOB_ASSIGN_OR_RETURN(out.witness, FindWitness(l.family, g0, l.structure == FamilyStructure::kInterval, deadline));
   if (!out.witness && out.reason.empty()) {
     out.reason = l.conservative
                      ? "no vertex or edge member is unstable at this g0: the method used is only sufficient here"
@@ -314,7 +325,9 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   DOB_RETURN_IF_ERROR(options.Validate());
   DOB_RETURN_IF_ERROR(ValidateProblem(problem, options.limits));
   const Deadline& deadline = options.deadline;
+  DOB_RETURN_IF_ERROR(deadline.Check("the validation of the problem"));
   DobLoops loops = BuildLoopFamilies(problem);
+  DOB_RETURN_IF_ERROR(deadline.Check("the building of the loop families"));
   AnalysisResult r;
   r.require = problem.require;
   r.warnings = loops.warnings;
@@ -338,19 +351,21 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   }
   if (options.cross_check) {
     for (LoopAnalysis* l : {&r.inner, &r.outer}) {
-      CrossCheck(*l, options.numeric);
+      DOB_RETURN_IF_ERROR(CrossCheck(*l, options.numeric, deadline));
       DOB_RETURN_IF_ERROR(deadline.Check("the cross-check"));
     }
   }
   for (const Rational& g0 : options.margins_g0) {
-    r.margins.push_back({g0, LoopMargin(r.inner, g0), LoopMargin(r.outer, g0)});
+    // A margin is milliseconds of floating point (PrepareMargin and the ω grid, per loop).
     DOB_RETURN_IF_ERROR(deadline.Check("the margins"));
+    r.margins.push_back({g0, LoopMargin(r.inner, g0), LoopMargin(r.outer, g0)});
   }
+  DOB_RETURN_IF_ERROR(deadline.Check("the margins"));
   for (const Rational& g0 : options.at_g0) {
     AnalysisAtG0 at;
     at.g0 = g0;
-    DOB_ASSIGN_OR_RETURN(at.inner, CheckLoopAt(r.inner, g0));
-    DOB_ASSIGN_OR_RETURN(at.outer, CheckLoopAt(r.outer, g0));
+    DOB_ASSIGN_OR_RETURN(at.inner, CheckLoopAt(r.inner, g0, deadline));
+    DOB_ASSIGN_OR_RETURN(at.outer, CheckLoopAt(r.outer, g0, deadline));
     at.robustly_stable = options.method == Method::kNumeric ? NumericContains(r.numeric_set, ToDouble(g0))
                                                             : r.set.Contains(g0);
     r.at_g0.push_back(std::move(at));

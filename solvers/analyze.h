@@ -34,8 +34,10 @@ const char* MethodName(Method method);  // "auto", "kharitonov", "edge", "numeri
 struct AnalysisOptions {
   Method method = Method::kAuto;
   ProblemLimits limits;
-  // When the analysis must stop (polynomial/deadline.h): the request's own deadline, checked
-  // between steps. Never() by default; the service sets it from its time limit.
+  // When the analysis must stop (polynomial/deadline.h): the request's own deadline, handed to
+  // every stage (building and classifying the loops, the stable-set solvers and each of their
+  // steps, the cross-check's optimisers, the margins, the witnesses). Never() by default; the
+  // service sets it from its time limit.
   Deadline deadline = Deadline::Never();
   // Bandwidths to check individually (> 0): each gets a verdict per loop and, where a loop is
   // not robustly stable, a destabilising member (AnalysisResult::at_g0). At most 100.

@@ -71,12 +71,15 @@ StatusOr<SweepResult> VertexSet(const std::vector<Polynomial>& v, const Polynomi
 }
 
 // Bernstein coefficients on [0, 1] of Σ a_k κ^k: b_i = Σ_{k≤i} C(i,k)/C(d,k)·a_k. T is Rational
-// (a polynomial in κ at a fixed g0) or Polynomial (coefficients that are polynomials in g0).
+// (a polynomial in κ at a fixed g0) or Polynomial (coefficients that are polynomials in g0, of
+// degree in the hundreds: O(d²) polynomial operations, so `deadline` is looked at per
+// coefficient). DeadlineExceeded only.
 template <class T>
-std::vector<T> BernsteinCoefficients(const std::vector<T>& a) {
+StatusOr<std::vector<T>> BernsteinCoefficients(const std::vector<T>& a, const Deadline& deadline) {
   const int degree = static_cast<int>(a.size()) - 1;
   std::vector<T> out;
   for (int i = 0; i <= degree; ++i) {
+    DOB_RETURN_IF_ERROR(deadline.Check("the Bernstein form of an edge's Hurwitz determinant"));
     T b{};
     Integer c_ik = 1, c_dk = 1;  // C(i, k), C(degree, k)
     for (int k = 0; k <= i; ++k) {
@@ -95,9 +98,10 @@ std::vector<T> BernsteinCoefficients(const std::vector<T>& a) {
 // Bernstein coefficients in κ on [0, 1]: each is a polynomial in g; if all of them have
 // coefficients of one sign (and none is zero), d is a positive combination of non-negative
 // Bernstein basis functions summing to 1. A cheap, exact, sufficient test.
-bool BernsteinCertifiesNoRoot(const BivariatePolynomial& d) {
+StatusOr<bool> BernsteinCertifiesNoRoot(const BivariatePolynomial& d, const Deadline& deadline) {
   int sign = 0;
-  for (const Polynomial& b : BernsteinCoefficients(d.coefficients())) {
+  DOB_ASSIGN_OR_RETURN(const std::vector<Polynomial> bernstein, BernsteinCoefficients(d.coefficients(), deadline));
+  for (const Polynomial& b : bernstein) {
     if (b.is_zero()) return false;
     for (const auto& c : b.coefficients()) {
       if (c == 0) continue;
@@ -133,9 +137,10 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
     for (int k = 0; k <= n; ++k) {
       c.push_back(a[static_cast<std::size_t>(k)] + (b[static_cast<std::size_t>(k)] - a[static_cast<std::size_t>(k)]) * Rational(i));
     }
-    samples.push_back(HurwitzDeterminant(c, n - 1));
+    DOB_ASSIGN_OR_RETURN(Polynomial sample, HurwitzDeterminant(c, n - 1, deadline));
+    samples.push_back(std::move(sample));
   }
-  const BivariatePolynomial d = BivariatePolynomial::InterpolateInKappa(samples);
+  DOB_ASSIGN_OR_RETURN(const BivariatePolynomial d, BivariatePolynomial::InterpolateInKappa(samples, deadline));
   const BoundaryCondition base = Evidence(loop, Source::kEdge, Kind::kHurwitzDeterminant, n - 1, parameters, corner, varying);
   if (d.is_zero()) return SweepResult{};  // Δ_{n−1} ≡ 0 on the edge: never stable
   // Two Hurwitz vertices may have leading coefficients of opposite sign (one all negative): the
@@ -143,7 +148,9 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
   // needs lead_a·lead_b > 0; the roots of lead_a, lead_b are vertex conditions already.
   const Polynomial lead_a = a.back(), lead_b = b.back();
   const auto same_lead_sign = [&](const Rational& g) { return sgn(lead_a.Evaluate(g)) * sgn(lead_b.Evaluate(g)) > 0; };
-  auto [content, primitive] = ContentAndPrimitivePartInKappa(d);
+  DOB_ASSIGN_OR_RETURN(ContentAndPrimitivePart split, ContentAndPrimitivePartInKappa(d, deadline));
+  const Polynomial& content = split.content;
+  const BivariatePolynomial& primitive = split.primitive;
 
   std::vector<SweepCondition> conditions;
   enum Role { kContent, kEnd0, kEnd1, kDiscriminant, kLead };
@@ -165,7 +172,8 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
     }
     return out;
   };
-  if (BernsteinCertifiesNoRoot(primitive)) {
+  DOB_ASSIGN_OR_RETURN(const bool certified, BernsteinCertifiesNoRoot(primitive, deadline));
+  if (certified) {
     // Only the content and the ends' leading coefficients matter.
     add(kContent, content, std::nullopt, true);
     add(kEnd0, lead_a, 0.0, false);
@@ -184,18 +192,19 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
   if (primitive.degree_in_kappa() >= 2) {
     // Eliminate on D' itself; only a repeated factor (then the resultant vanishes identically)
     // needs the square-free part first.
-    DOB_ASSIGN_OR_RETURN(KappaElimination elimination, EliminateKappa(primitive));
+    DOB_ASSIGN_OR_RETURN(KappaElimination elimination, EliminateKappa(primitive, deadline));
     BivariatePolynomial square_free = primitive;
     if (elimination.resultant.is_zero()) {
-      DOB_ASSIGN_OR_RETURN(square_free, SquareFreePartInKappa(primitive));
+      DOB_ASSIGN_OR_RETURN(square_free, SquareFreePartInKappa(primitive, deadline));
       if (square_free.degree_in_kappa() >= 2) {
-        DOB_ASSIGN_OR_RETURN(elimination, EliminateKappa(square_free));
+        DOB_ASSIGN_OR_RETURN(elimination, EliminateKappa(square_free, deadline));
       }
     }
     lead = square_free.leading();
     if (square_free.degree_in_kappa() >= 2) {
       // Res(f, f') = ±lead·disc(f): divide the leading coefficient out so that its roots are
       // not mistaken for meeting roots.
+      DOB_RETURN_IF_ERROR(deadline.Check("the discriminant of an edge's Hurwitz determinant"));
       Polynomial discriminant = DivideWithRemainder(elimination.resultant, lead).quotient;
       s0 = std::move(elimination.s0);
       s1 = std::move(elimination.s1);
@@ -212,7 +221,8 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
     // otherwise count the roots exactly.
     int sign = 0;
     bool one_sign = true;
-    for (const Rational& b : BernsteinCoefficients(in_kappa.coefficients())) {
+    DOB_ASSIGN_OR_RETURN(const std::vector<Rational> bernstein, BernsteinCoefficients(in_kappa.coefficients(), deadline));
+    for (const Rational& b : bernstein) {
       one_sign = one_sign && b != 0 && (sign == 0 || sgn(b) == sign);
       sign = sgn(b);
     }
@@ -231,12 +241,20 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
       }
     }
     if (!meeting) return PointVerdict::kLikeNeighbours;
-    if (lead_zero || SignAt(s1, g) == 0) {
+    if (lead_zero) {
       exact = false;  // several multiple roots, or one escaping: decided conservatively
       return PointVerdict::kOutside;
     }
-    // κ* = −s0/s1: inside [0, 1] iff −s0·s1 ≥ 0 and (s0 + s1)·s1 ≥ 0.
-    const bool inside = SignAt(-(s0 * s1), g) >= 0 && SignAt((s0 + s1) * s1, g) >= 0;
+    DOB_ASSIGN_OR_RETURN(const int at_s1, SignAt(s1, g, deadline));
+    if (at_s1 == 0) {
+      exact = false;
+      return PointVerdict::kOutside;
+    }
+    // κ* = −s0/s1: inside [0, 1] iff −s0·s1 ≥ 0 and (s0 + s1)·s1 ≥ 0 — signs of products, so
+    // no product of the (large) polynomials is formed.
+    DOB_ASSIGN_OR_RETURN(const int at_s0, SignAt(s0, g, deadline));
+    DOB_ASSIGN_OR_RETURN(const int at_sum, SignAt(s0 + s1, g, deadline));
+    const bool inside = -at_s0 * at_s1 >= 0 && at_sum * at_s1 >= 0;
     return inside ? PointVerdict::kOutside : PointVerdict::kLikeNeighbours;
   };
   DOB_ASSIGN_OR_RETURN(SweepResult r,
@@ -279,7 +297,9 @@ StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop
   };
   for (unsigned corner = 0; corner < corners; ++corner) {
     vertex[corner] = VertexCoefficients(form, parameters, corner);
-    if (n >= 2) delta[corner] = HurwitzDeterminant(vertex[corner], n - 1);
+    if (n >= 2) {
+      DOB_ASSIGN_OR_RETURN(delta[corner], HurwitzDeterminant(vertex[corner], n - 1, deadline));
+    }
     DOB_ASSIGN_OR_RETURN(SweepResult v, VertexSet(vertex[corner], delta[corner], loop, parameters, corner, cache, deadline));
     result.critical_points += v.critical_points;
     meet(v.set);

@@ -30,9 +30,11 @@ struct EdgeStableSetResult {
 };
 
 // Requires structure kInterval or kAffine (asserted by AffineForm). `loop` labels the evidence.
-// DeadlineExceeded between edges; InternalError if a library fails. Cost: per edge n Hurwitz
-// determinants in g0, one discriminant and one subresultant in κ, one root isolation and one
-// κ-root isolation per gap sample.
+// DeadlineExceeded when `deadline` passes (or is cancelled): it is handed to every step of every
+// vertex and edge (Hurwitz determinants, interpolation, elimination, root isolation, the gap and
+// point tests), so the analysis stops within one such step; InternalError if a library fails.
+// Cost: per edge n Hurwitz determinants in g0, one discriminant and one subresultant in κ, one
+// root isolation and one κ-root isolation per gap sample.
 StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop loop, const Deadline& deadline);
 
 }  // namespace dob

@@ -347,20 +347,20 @@ bool Simpler(const Rational& a, const Rational& b) {
 }
 
 // A simple rational in the part (lo, hi) (ends included where `inclusive`); nullopt when the
-// part is empty or a single irrational point.
-std::optional<Rational> SampleOfPart(End lo, End hi) {
+// part is empty or a single irrational point. DeadlineExceeded only.
+StatusOr<std::optional<Rational>> SampleOfPart(End lo, End hi, const Deadline& deadline) {
   if (lo.value && hi.value) {
     const int c = Compare(*lo.value, *hi.value);
-    if (c > 0) return std::nullopt;
+    if (c > 0) return std::optional<Rational>();
     if (c == 0) {
-      if (!lo.inclusive || !hi.inclusive || !lo.value->is_rational()) return std::nullopt;
-      return lo.value->lower();
+      if (!lo.inclusive || !hi.inclusive || !lo.value->is_rational()) return std::optional<Rational>();
+      return std::optional<Rational>(lo.value->lower());
     }
     // Refine until the isolating intervals separate: (lo.upper, hi.lower) lies inside the part.
     Rational width(1);
     while (lo.value->upper() >= hi.value->lower()) {
-      lo.value->RefineToWidth(width);
-      hi.value->RefineToWidth(width);
+      DOB_RETURN_IF_ERROR(lo.value->RefineToWidth(width, deadline));
+      DOB_RETURN_IF_ERROR(hi.value->RefineToWidth(width, deadline));
       width /= 2;
     }
   }
@@ -369,24 +369,27 @@ std::optional<Rational> SampleOfPart(End lo, End hi) {
   Rational best = SimplestRationalBetween(l, h);
   if (lo.inclusive && lo.value && lo.value->is_rational() && !Simpler(best, lo.value->lower())) best = lo.value->lower();
   if (hi.inclusive && hi.value && hi.value->is_rational() && Simpler(hi.value->lower(), best)) best = hi.value->lower();
-  return best;
+  return std::optional<Rational>(std::move(best));
 }
 
 // A rational g in the first (leftmost) part of [min, max] outside the stable set that has one.
-std::optional<Rational> FirstUnstableSample(const std::vector<FreeInterval>& set, const std::optional<Rational>& min,
-                                            const std::optional<Rational>& max) {
+// DeadlineExceeded only.
+StatusOr<std::optional<Rational>> FirstUnstableSample(const std::vector<FreeInterval>& set,
+                                                      const std::optional<Rational>& min,
+                                                      const std::optional<Rational>& max, const Deadline& deadline) {
   End lo;
   if (min) lo = {AlgebraicNumber(*min), true};
   for (const auto& iv : set) {
     if (iv.from) {
-      if (auto x = SampleOfPart(lo, End{iv.from->value, !iv.from_closed})) return x;
+      DOB_ASSIGN_OR_RETURN(std::optional<Rational> x, SampleOfPart(lo, End{iv.from->value, !iv.from_closed}, deadline));
+      if (x) return x;
     }
-    if (!iv.to) return std::nullopt;  // the set reaches +∞
+    if (!iv.to) return std::optional<Rational>();  // the set reaches +∞
     lo = {iv.to->value, !iv.to_closed};
   }
   End hi;
   if (max) hi = {AlgebraicNumber(*max), true};
-  return SampleOfPart(lo, hi);
+  return SampleOfPart(lo, hi, deadline);
 }
 
 // "at q1 = -1, q2 = 0: <condition>"; the free value first when there is one.
@@ -418,7 +421,10 @@ StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, Fam
   };
   const auto run = [&](const Rational& offset, const Rational& scale,
                        const std::optional<Rational>& cut) -> StatusOr<std::vector<FreeInterval>> {
-    DOB_ASSIGN_OR_RETURN(SolverRun r, RunSolver(MapFree(f, offset, scale), method, deadline));
+    DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
+    const PolynomialFamily mapped = MapFree(f, offset, scale);
+    DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
+    DOB_ASSIGN_OR_RETURN(SolverRun r, RunSolver(mapped, method, deadline));
     result.exact = result.exact && r.exact;
     result.critical_points += r.critical_points;
     if (cut) {
@@ -427,7 +433,10 @@ StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, Fam
     DOB_RETURN_IF_ERROR(deadline.Check("the analysis of one side of the range"));
     return MapBack(r.set, offset, scale);
   };
-  const auto stable_at = [&](const Rational& g) { return StableWithoutFree(FixFree(f, g), method, deadline, result); };
+  const auto stable_at = [&](const Rational& g) -> StatusOr<bool> {
+    DOB_RETURN_IF_ERROR(deadline.Check("the tests of the range's ends"));
+    return StableWithoutFree(FixFree(f, g), method, deadline, result);
+  };
 
   if (a) {
     DOB_ASSIGN_OR_RETURN(bool at_a, stable_at(*a));
@@ -492,7 +501,7 @@ std::string Short(double x) {
   return buffer;
 }
 
-using Clock = std::chrono::steady_clock;
+using Clock = std::chrono::steady_clock;  // elapsed_ms only
 
 // The worst-case search on `f`: once at g = 0 without a free parameter (the family does not
 // use g), else at each of `values` in order until a member is verified; the effort is summed
@@ -508,7 +517,7 @@ StatusOr<FamilySearch> RunSearch(const PolynomialFamily& f, const std::optional<
     const Rational& g = at[i];
     DOB_RETURN_IF_ERROR(deadline.Check("the worst-case search"));
     WorstCaseOptions o = base;
-    o.deadline_ms = deadline.at() == Clock::time_point::max() ? 0 : deadline.SecondsLeft() * 1000;
+    o.deadline = deadline;
     DOB_ASSIGN_OR_RETURN(WorstCaseResult r, SearchDestabilisingMember(f, g, o));
     DOB_RETURN_IF_ERROR(deadline.Check("the worst-case search"));
     out.evaluations += r.evaluations;
@@ -542,7 +551,8 @@ std::string NoCounterexampleText(const FamilySearch& s, const std::optional<Free
 
 // FamilyOptions::margin: ρ of an interval or affine family (it has no free parameter here, so
 // g0 = 0 is as good as any value); a note instead for a structure margins do not cover.
-Status AddMargin(const PolynomialFamily& family, FamilyResult& result) {
+// Milliseconds of floating point: the deadline is looked at after it.
+Status AddMargin(const PolynomialFamily& family, FamilyResult& result, const Deadline& deadline) {
   result.margin_requested = true;
   StatusOr<PreparedMargin> prepared = PrepareMargin(family);
   if (!prepared.ok()) {
@@ -551,7 +561,7 @@ Status AddMargin(const PolynomialFamily& family, FamilyResult& result) {
     return Status::Ok();
   }
   result.margin = RobustnessMargin(*prepared, 0);
-  return Status::Ok();
+  return deadline.Check("the margin");
 }
 
 // Not robustly stable (interval or affine family): a member that shows it, and the reason in
@@ -564,7 +574,7 @@ Status ExplainInstability(const FamilyProblem& problem, bool interval, const std
     const PolynomialFamily at = problem.free ? FixFree(family, *unstable_at) : family;
     std::optional<Witness> w = DegreeDropWitness(at);
     if (!w) {
-      DOB_ASSIGN_OR_RETURN(w, FindWitness(at, 1, interval));
+      DOB_ASSIGN_OR_RETURN(w, FindWitness(at, 1, interval, deadline));
     }
     if (w) {
       CompleteWitnessPoint(problem, *w);
@@ -617,9 +627,12 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
     result.free_min = problem.free->min;
     result.free_max = problem.free->max;
   }
+  DOB_RETURN_IF_ERROR(deadline.Check("the validation of the family"));
   result.family = BuildFamily(problem, result.notes);
   const PolynomialFamily& family = result.family;
+  DOB_RETURN_IF_ERROR(deadline.Check("the building of the family"));
   result.structure = ClassifyStructure(family);
+  DOB_RETURN_IF_ERROR(deadline.Check("the classification of the family"));
   const auto finish = [&]() -> StatusOr<FamilyResult> {
     result.elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return std::move(result);
@@ -650,7 +663,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
                              FamilyStructureName(result.structure) + " family: the search ran at " + problem.free->name +
                              " = " + Join(result.search->free_values) + " only");
     }
-    if (options.margin) DOB_RETURN_IF_ERROR(AddMargin(family, result));
+    if (options.margin) DOB_RETURN_IF_ERROR(AddMargin(family, result, deadline));
     return finish();
   }
   const bool interval = result.structure == FamilyStructure::kInterval;
@@ -674,10 +687,12 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
     DOB_ASSIGN_OR_RETURN(result.stable_set,
                          FreeStableSet(family, result.method, result.free_min, result.free_max, deadline, result));
     result.robustly_stable = CoversRange(result.stable_set, result.free_min, result.free_max);
-    if (!*result.robustly_stable) unstable_at = FirstUnstableSample(result.stable_set, result.free_min, result.free_max);
+    if (!*result.robustly_stable) {
+      DOB_ASSIGN_OR_RETURN(unstable_at, FirstUnstableSample(result.stable_set, result.free_min, result.free_max, deadline));
+    }
   }
   if (!*result.robustly_stable) DOB_RETURN_IF_ERROR(ExplainInstability(problem, interval, unstable_at, deadline, result));
-  if (options.margin) DOB_RETURN_IF_ERROR(AddMargin(family, result));
+  if (options.margin) DOB_RETURN_IF_ERROR(AddMargin(family, result, deadline));
 
   if (options.method == FamilyRequestMethod::kNumeric) {
     // A cross-check only: the exact answer stands; a verified member inside what it calls

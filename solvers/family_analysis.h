@@ -194,8 +194,11 @@ struct FamilyResult {
 // duplicate names, lo > hi, min > max, `margin` with a free parameter ("/margin").
 // LimitExceeded: degree in s or in g above max_degree, more than max_parameters parameters,
 // an affine family with more than max_edge_parameters uncertain parameters.
-// DeadlineExceeded between solver runs and after each search run (a search cut short by the
-// deadline is not reported as "no counterexample found").
+// DeadlineExceeded once options.deadline passes or is cancelled: it is handed to every stage
+// (building and classifying the family, the substitution of the free parameter, the solvers and
+// each of their steps, the range ends, the witness, the margin, each search run), so the
+// analysis stops within one step of it; a search cut short by it is never reported as "no
+// counterexample found".
 // Cost: one stable-set analysis per side of the range (two when it is unbounded on both
 // sides) plus one exact test per rational end; for the witness, one FindWitness. A search run
 // costs up to 2^min(m,10) + 1 + search.max_evaluations numeric root computations (milliseconds

@@ -10,14 +10,14 @@ StatusOr<SweepResult> SweepG0(const std::vector<SweepCondition>& conditions, con
   std::vector<const Polynomial*> polynomials;
   polynomials.reserve(conditions.size());
   for (const auto& c : conditions) polynomials.push_back(&c.polynomial);
-  DOB_ASSIGN_OR_RETURN(PositiveRootSet critical, IsolatePositiveRoots(polynomials, cache));
-  DOB_RETURN_IF_ERROR(deadline.Check("the isolation of critical bandwidths"));
+  DOB_ASSIGN_OR_RETURN(PositiveRootSet critical, IsolatePositiveRoots(polynomials, cache, deadline));
   std::vector<bool> gap;
   for (const auto& sample : critical.gap_samples) {
+    // One exact test per gap: a Routh test of degree up to 40, or κ-roots of an edge.
+    DOB_RETURN_IF_ERROR(deadline.Check("the exact sample tests"));
     DOB_ASSIGN_OR_RETURN(bool inside, gap_inside(sample));
     gap.push_back(inside);
   }
-  DOB_RETURN_IF_ERROR(deadline.Check("the exact sample tests"));
   SweepResult result;
   result.critical_points = static_cast<int>(critical.roots.size());
   // The start of the interval being built, when one is open (g0 = 0 for the first gap).
@@ -30,6 +30,7 @@ StatusOr<SweepResult> SweepG0(const std::vector<SweepCondition>& conditions, con
     }
     bool point_inside = false;
     if (gap[i] && gap[i + 1]) {
+      DOB_RETURN_IF_ERROR(deadline.Check("the tests of critical bandwidths"));
       DOB_ASSIGN_OR_RETURN(PointVerdict verdict, point_verdict(critical.roots[i], critical.vanishing[i]));
       point_inside = verdict == PointVerdict::kLikeNeighbours;
     }

@@ -37,6 +37,8 @@ using GapTest = std::function<StatusOr<bool>(const Rational& g0)>;
 using PointTest = std::function<StatusOr<PointVerdict>(const AlgebraicNumber& g0, const std::vector<int>& vanishing)>;
 
 // Cost: one root isolation of all conditions, one gap test per gap, one point test per root.
+// `deadline` is passed to the isolation and looked at before every gap and point test:
+// DeadlineExceeded within one test of its passing.
 // Which of the vanishing conditions are the evidence of an endpoint (default: all of them).
 using EvidenceFilter = std::function<std::vector<int>(const AlgebraicNumber& g0, const std::vector<int>& vanishing)>;
 

@@ -30,7 +30,7 @@ bool AllKharitonovHurwitz(const std::vector<AffineCoefficient>& form, const std:
 // arithmetic at all.
 class IntegerHull {
  public:
-  explicit IntegerHull(const CoefficientBoundsInG0& bounds) {
+  explicit IntegerHull(const CoefficientBoundsInG0& bounds, const Deadline& deadline) : deadline_(deadline) {
     Integer lcm = 1;
     for (const auto* side : {&bounds.lo, &bounds.hi}) {
       for (const auto& c : *side) {
@@ -54,10 +54,11 @@ class IntegerHull {
 
   // N!·Δ_k of Kharitonov polynomial `label` (integer coefficient polynomials in g0, the hull's
   // scale): every bound is evaluated at the interpolation nodes once, for all four labels.
-  std::vector<Integer> ScaledHurwitzDeterminant(KharitonovLabel label, int k) {
+  // DeadlineExceeded only.
+  StatusOr<std::vector<Integer>> ScaledHurwitzDeterminant(KharitonovLabel label, int k) {
     if (values_k_ != k) {
-      lo_values_ = ValuesAtNodes(lo_, k, degree_);
-      hi_values_ = ValuesAtNodes(hi_, k, degree_);
+      DOB_ASSIGN_OR_RETURN(lo_values_, ValuesAtNodes(lo_, k, degree_, deadline_));
+      DOB_ASSIGN_OR_RETURN(hi_values_, ValuesAtNodes(hi_, k, degree_, deadline_));
       values_k_ = k;
     }
     std::vector<const std::vector<Integer>*> values;
@@ -65,7 +66,7 @@ class IntegerHull {
     for (std::size_t j = 0; j < lo_.size(); ++j) {
       values.push_back(&KharitonovCoefficient(lo_values_, hi_values_, label, j));
     }
-    return ScaledHurwitzDeterminantFromValues(values, k, degree_);
+    return ScaledHurwitzDeterminantFromValues(values, k, degree_, deadline_);
   }
 
   // Not thread-safe (scratch below): one analysis, one thread.
@@ -112,6 +113,7 @@ class IntegerHull {
     }
   }
 
+  const Deadline& deadline_;
   int degree_ = 0;
   std::vector<std::vector<Integer>> lo_, hi_;
   // Scratch of the gap test, kept so that its numbers reuse their limbs from sample to sample.
@@ -136,7 +138,7 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
       if (t.multiplier.degree() >= 1) multipliers.push_back(t.multiplier);
     }
   }
-  DOB_ASSIGN_OR_RETURN(PositiveRootSet splits, IsolatePositiveRoots(multipliers));
+  DOB_ASSIGN_OR_RETURN(PositiveRootSet splits, IsolatePositiveRoots(multipliers, nullptr, deadline));
   DOB_RETURN_IF_ERROR(deadline.Check("the split of the g0 axis"));
 
   // Conditions: the multipliers (their roots split the axis), then each piece's conditions.
@@ -148,8 +150,9 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
     piece_of.push_back(-1);
   }
   for (std::size_t piece = 0; piece < splits.gap_samples.size(); ++piece) {
+    DOB_RETURN_IF_ERROR(deadline.Check("the interval hull"));
     CoefficientBoundsInG0 bounds = IntervalHullBounds(form, family.parameters, splits.gap_samples[piece]);
-    if (splits.gap_samples.size() == 1) single_piece.emplace(bounds);
+    if (splits.gap_samples.size() == 1) single_piece.emplace(bounds, deadline);
     for (KharitonovLabel label : kKharitonovLabels) {
       // Coefficient j of this Kharitonov polynomial (a bound, not a copy of all of them).
       const auto coefficient = [&](int j) -> const Polynomial& {
@@ -171,9 +174,14 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
       if (n >= 2) {
         // One piece (the usual case): a positive multiple of Δ_{n−1} from the hull's integer
         // form — its roots are all the sweep needs — without rational arithmetic.
-        add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1,
-            single_piece ? FromIntegerCoefficients(single_piece->ScaledHurwitzDeterminant(label, n - 1))
-                         : HurwitzDeterminant(KharitonovPolynomial(bounds.lo, bounds.hi, label), n - 1));
+        Polynomial delta;
+        if (single_piece) {
+          DOB_ASSIGN_OR_RETURN(const std::vector<Integer> scaled, single_piece->ScaledHurwitzDeterminant(label, n - 1));
+          delta = FromIntegerCoefficients(scaled);
+        } else {
+          DOB_ASSIGN_OR_RETURN(delta, HurwitzDeterminant(KharitonovPolynomial(bounds.lo, bounds.hi, label), n - 1, deadline));
+        }
+        add(BoundaryCondition::Kind::kHurwitzDeterminant, n - 1, std::move(delta));
       }
     }
     DOB_RETURN_IF_ERROR(deadline.Check("the Hurwitz determinants"));

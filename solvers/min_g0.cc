@@ -25,7 +25,7 @@ StatusOr<std::vector<MinG0Result>> MinimumStableG0(const PreparedMargin& family,
   OptimizerOptions o;
   o.seed = options.seed;
   o.max_evaluations = options.max_evaluations;
-  o.deadline_ms = options.deadline_ms;
+  o.deadline = options.deadline;
   o.x_tolerance = 1e-13;
   o.feasibility_tolerance = 0;  // feasible means ρ ≥ 1 exactly as computed
   std::vector<MinG0Result> out;
@@ -33,6 +33,7 @@ StatusOr<std::vector<MinG0Result>> MinimumStableG0(const PreparedMargin& family,
     evaluations = 0;
     StatusOr<OptimumResult> r = ipopt ? MinimizeIpopt(problem, o) : MinimizeNlopt(problem, o);
     if (!r.ok()) return r.status();
+    DOB_RETURN_IF_ERROR(options.deadline.Check(ipopt ? "the Ipopt cross-check" : "the NLopt cross-check"));
     MinG0Result m;
     m.solver = r->solver;
     if (r->feasible) m.g0 = std::exp(r->x[0]);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "polynomial/deadline.h"
 #include "solvers/margin.h"
 
 namespace dob {
@@ -30,12 +31,16 @@ struct MinG0Result {
 struct MinG0Options {
   unsigned seed = 1;          // NLopt's global stage (reproducible)
   int max_evaluations = 400;  // per solver
-  double deadline_ms = 0;     // per solver; 0 = none
+  // When both runs must stop (polynomial/deadline.h), the waits for the libraries' locks
+  // included: the request's deadline. Never() by default.
+  Deadline deadline = Deadline::Never();
 };
 
 // Runs both solvers on the problem above. Requires bound.g_lower > 0 and bound.unstable_below
-// (InvalidArgument otherwise: there is nothing to cross-check). Cost: up to
-// 2·max_evaluations margin evaluations; Ipopt runs behind its process-wide lock.
+// (InvalidArgument otherwise: there is nothing to cross-check). DeadlineExceeded when the
+// deadline passes (or is cancelled) before or during either run: a run it cut short is no
+// cross-check. Cost: up to 2·max_evaluations margin evaluations; Ipopt runs behind its
+// process-wide lock.
 StatusOr<std::vector<MinG0Result>> MinimumStableG0(const PreparedMargin& family, const NumericBound& bound,
                                                    const NumericBoundOptions& numeric, const MinG0Options& options = {});
 

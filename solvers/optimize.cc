@@ -74,8 +74,7 @@ class Evaluator {
     double violation = 0;
   };
 
-  Evaluator(const BoxProblem& p, const OptimizerOptions& o, std::optional<Clock::time_point> deadline)
-      : p_(p), o_(o), deadline_(deadline) {
+  Evaluator(const BoxProblem& p, const OptimizerOptions& o) : p_(p), o_(o) {
     for (size_t i = 0; i < p.lo.size(); ++i) {
       if (p.lo[i] < p.hi[i]) free_.push_back(static_cast<int>(i));
     }
@@ -113,8 +112,8 @@ class Evaluator {
       stop_reason_ = error_;
     } else if (evaluations_ >= o_.max_evaluations) {
       stop_reason_ = "evaluation budget of " + std::to_string(o_.max_evaluations) + " reached";
-    } else if (deadline_ && Clock::now() >= *deadline_) {
-      stop_reason_ = "deadline of " + FormatDouble(o_.deadline_ms) + " ms reached";
+    } else if (o_.deadline.expired()) {
+      stop_reason_ = o_.deadline.cancelled() ? "cancelled: the request's client went away" : "deadline reached";
     }
     return stop_reason_.has_value();
   }
@@ -187,7 +186,6 @@ class Evaluator {
 
   const BoxProblem& p_;
   const OptimizerOptions& o_;
-  std::optional<Clock::time_point> deadline_;
   std::vector<int> free_;
   std::vector<double> full_, lo_, hi_, start_;
   int evaluations_ = 0;
@@ -197,32 +195,23 @@ class Evaluator {
   bool has_cache_ = false, has_best_ = false;
 };
 
-std::optional<Clock::time_point> DeadlineOf(const OptimizerOptions& o, Clock::time_point t0) {
-  if (o.deadline_ms <= 0) return std::nullopt;
-  return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(o.deadline_ms));
-}
+// Takes the library's lock, giving up when the deadline passes or is cancelled first. The wait
+// is in slices, each try_lock_until at most kLockSlice ahead and never past the deadline's time
+// point, so a cancellation is noticed within a slice while another run holds the lock.
+constexpr Clock::duration kLockSlice = std::chrono::milliseconds(20);
 
-double SecondsLeft(const std::optional<Clock::time_point>& deadline) {
-  if (!deadline) return 0;
-  return std::max(1e-3, std::chrono::duration<double>(*deadline - Clock::now()).count());
-}
-
-// Takes the library's lock, giving up when the deadline passes first.
-std::optional<std::unique_lock<std::timed_mutex>> Lock(std::timed_mutex& mutex,
-                                                        const std::optional<Clock::time_point>& deadline) {
+std::optional<std::unique_lock<std::timed_mutex>> Lock(std::timed_mutex& mutex, const Deadline& deadline) {
   std::unique_lock<std::timed_mutex> lock(mutex, std::defer_lock);
-  if (!deadline) {
+  if (deadline.never()) {
     lock.lock();
-  } else if (!lock.try_lock_until(*deadline)) {
-    return std::nullopt;
+    return lock;
   }
-  return lock;
+  while (!deadline.expired()) {
+    if (lock.try_lock_until(Clock::now() + std::min(deadline.remaining(), kLockSlice))) return lock;
+  }
+  return std::nullopt;
 }
 
-Status DeadlineBeforeStart(const char* library) {
-  return Status(StatusCode::kDeadlineExceeded,
-                std::string("the deadline passed before the ") + library + " solve could start");
-}
 
 // A problem without free variables: the single point is the answer.
 OptimumResult SinglePoint(Evaluator& ev, std::string solver) {
@@ -281,7 +270,7 @@ struct StageOutcome {
 };
 
 StageOutcome RunStage(nlopt::opt& opt, NloptContext& ctx, std::vector<NloptConstraint>& cons, Evaluator& ev,
-                      std::vector<double> x, int maxeval, const std::optional<Clock::time_point>& deadline) {
+                      std::vector<double> x, int maxeval, const Deadline& deadline) {
   StageOutcome out;
   try {
     ctx.opt = &opt;
@@ -290,7 +279,8 @@ StageOutcome RunStage(nlopt::opt& opt, NloptContext& ctx, std::vector<NloptConst
     opt.set_min_objective(NloptObjective, &ctx);
     for (auto& c : cons) opt.add_inequality_constraint(NloptInequality, &c, 0.0);
     opt.set_maxeval(std::max(1, maxeval));
-    if (deadline) opt.set_maxtime(SecondsLeft(deadline));
+    // NLopt's own clock as a second stop; +∞ (no time point) leaves it unset.
+    if (const double seconds = deadline.SecondsLeft(); std::isfinite(seconds)) opt.set_maxtime(seconds);
     double f = 0;
     out.result = opt.optimize(x, f);
   } catch (const nlopt::forced_stop&) {
@@ -501,9 +491,6 @@ Status OptimizerOptions::Validate() const {
   if (!(feasibility_tolerance >= 0) || !std::isfinite(feasibility_tolerance)) {
     return InvalidArgument("feasibility_tolerance must be non-negative");
   }
-  if (!(deadline_ms >= 0) || !std::isfinite(deadline_ms)) {
-    return InvalidArgument("deadline_ms must be non-negative (0 = none)");
-  }
   return Status::Ok();
 }
 
@@ -517,16 +504,15 @@ std::string OptimumResult::Summary() const {
 }
 
 StatusOr<OptimumResult> MinimizeNlopt(const BoxProblem& problem, const OptimizerOptions& options) {
-  const Clock::time_point t0 = Clock::now();
   DOB_RETURN_IF_ERROR(ValidateProblem(problem));
   DOB_RETURN_IF_ERROR(options.Validate());
-  const std::optional<Clock::time_point> deadline = DeadlineOf(options, t0);
+  const Deadline& deadline = options.deadline;
   const bool constrained = !problem.constraints.empty();
   const std::string solver = constrained ? "nlopt:GN_ISRES+LN_COBYLA" : "nlopt:GN_ISRES+LN_BOBYQA";
 
   auto lock = Lock(nlopt_mutex, deadline);
-  if (!lock) return DeadlineBeforeStart("NLopt");
-  Evaluator ev(problem, options, deadline);
+  if (!lock) return deadline.Check("the wait for the NLopt lock");  // expired: never OK here
+  Evaluator ev(problem, options);
   if (ev.n() == 0) {
     OptimumResult r = SinglePoint(ev, solver);
     if (!ev.error().empty()) return InternalError(ev.error());
@@ -586,15 +572,14 @@ StatusOr<OptimumResult> MinimizeNlopt(const BoxProblem& problem, const Optimizer
 }
 
 StatusOr<OptimumResult> MinimizeIpopt(const BoxProblem& problem, const OptimizerOptions& options) {
-  const Clock::time_point t0 = Clock::now();
   DOB_RETURN_IF_ERROR(ValidateProblem(problem));
   DOB_RETURN_IF_ERROR(options.Validate());
-  const std::optional<Clock::time_point> deadline = DeadlineOf(options, t0);
+  const Deadline& deadline = options.deadline;
   const std::string solver = std::string("ipopt:") + IPOPT_VERSION;
 
   auto lock = Lock(ipopt_mutex, deadline);
-  if (!lock) return DeadlineBeforeStart("Ipopt");
-  Evaluator ev(problem, options, deadline);
+  if (!lock) return deadline.Check("the wait for the Ipopt lock");
+  Evaluator ev(problem, options);
   if (ev.n() == 0) {
     OptimumResult r = SinglePoint(ev, solver);
     if (!ev.error().empty()) return InternalError(ev.error());
@@ -617,7 +602,9 @@ StatusOr<OptimumResult> MinimizeIpopt(const BoxProblem& problem, const Optimizer
     // (default 1e-8, relative) also moves c's bound 0, so keep it below our tolerance too.
     set = set && o.SetNumericValue("constr_viol_tol", std::max(1e-14, 0.5 * options.feasibility_tolerance)) &&
           o.SetNumericValue("bound_relax_factor", std::min(1e-8, 0.1 * options.feasibility_tolerance));
-    if (deadline) set = set && o.SetNumericValue("max_cpu_time", SecondsLeft(deadline));
+    if (const double seconds = deadline.SecondsLeft(); std::isfinite(seconds)) {
+      set = set && o.SetNumericValue("max_cpu_time", seconds);
+    }
     if (!set) return InternalError("Ipopt rejected an option");
     // "" skips any ipopt.opt file in the working directory: options come from here only.
     status = app->Initialize("");

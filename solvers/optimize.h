@@ -23,19 +23,22 @@
 //   `max_violation` are the callbacks' own values at `x`, never a solver's estimate.
 // - Answers are results: "no feasible point found" is feasible = false, "stopped at the
 //   budget or the deadline" is converged = false. A Status is only for "could not run":
-//   invalid input (InvalidArgument), the deadline passing before the solve could start
-//   (DeadlineExceeded), a callback that threw or a library fault (Internal). No exception
-//   leaves these functions.
+//   invalid input (InvalidArgument), the deadline passing (or the request being cancelled)
+//   before the solve could start (DeadlineExceeded), a callback that threw or a library fault
+//   (Internal). No exception leaves these functions.
 // - Thread safety: both functions may be called from any thread, but each library run is
 //   serialised behind a process-wide lock, one per library (see each function), so
-//   concurrent calls queue. Callbacks run on the calling thread, under that lock: they must
-//   not call back into MinimizeNlopt / MinimizeIpopt.
+//   concurrent calls queue. The wait is bounded by options.deadline: it gives up at its time
+//   point, and within about 20 ms of a cancellation (the wait is in slices that look at the
+//   flag). Callbacks run on the calling thread, under that lock: they must not call back into
+//   MinimizeNlopt / MinimizeIpopt.
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "polynomial/deadline.h"
 #include "polynomial/status.h"
 
 namespace dob {
@@ -54,7 +57,9 @@ struct OptimizerOptions {
   int max_evaluations = 2000;     // evaluation budget (> 0); may be overrun by one Ipopt iteration
   double x_tolerance = 1e-10;     // NLopt's local stop: steps below x_tolerance·(hi_i − lo_i); > 0
   double feasibility_tolerance = 1e-9;  // c_j(x) >= −feasibility_tolerance counts as met; >= 0
-  double deadline_ms = 0;         // wall-clock budget of the call, lock wait included; 0 = none
+  // When the call must stop (polynomial/deadline.h), the wait for the library's lock included:
+  // the request's own deadline, so a cancelled request stops here too. Never() by default.
+  Deadline deadline = Deadline::Never();
   Status Validate() const;
 };
 
@@ -83,7 +88,8 @@ struct OptimumResult {
 // depending on how NLopt was built), so every run holds one process-wide mutex from
 // nlopt::srand(seed) to its end; the same problem and options then give bit-identical x
 // whatever runs concurrently. The cost is that NLopt runs queue behind each other.
-// Deadline: NLopt's set_maxtime per stage plus a wall-clock check at every evaluation.
+// Deadline: NLopt's set_maxtime (deadline.SecondsLeft()) per stage plus deadline.expired() at
+// every evaluation, which also sees a cancellation.
 // Cost: at most max_evaluations evaluations plus O(n) work each.
 StatusOr<OptimumResult> MinimizeNlopt(const BoxProblem& problem, const OptimizerOptions& options);
 
@@ -102,9 +108,9 @@ StatusOr<OptimumResult> MinimizeNlopt(const BoxProblem& problem, const Optimizer
 // Concurrency: Ipopt 3.11 is not safe to run concurrently (DESIGN.md §5), so the whole
 // lifetime of each solve (create the IpoptApplication → Initialize → OptimizeTNLP → destroy)
 // runs behind ONE process-wide mutex. Concurrent calls are correct but sequential.
-// Deadline and budget: checked on the wall clock once per Ipopt iteration (intermediate
-// callback), plus max_cpu_time as a backstop (Ipopt measures the process's CPU time, all threads, so
-// under load it may stop before the wall deadline).
+// Deadline and budget: deadline.expired() once per Ipopt iteration (intermediate callback),
+// plus max_cpu_time = deadline.SecondsLeft() as a backstop (Ipopt measures the process's CPU
+// time, all threads, so under load it may stop before the wall deadline).
 // Cost: at most about max_evaluations evaluations, plus Ipopt's O(n·m + n²) linear algebra.
 StatusOr<OptimumResult> MinimizeIpopt(const BoxProblem& problem, const OptimizerOptions& options);
 

@@ -32,6 +32,19 @@ std::pair<double, double> FrequencyRange(const std::vector<double>& a) {
 
 using CurveFunction = std::function<std::pair<double, double>(double)>;
 
+// f, except that once `deadline` has expired every value is NaN (which the sampler drops at
+// once) and `expired` is set: a curve of 2,000 margin evaluations takes a good part of a second
+// at degree 40, so the deadline is looked at per evaluation, and the caller gives up after it.
+CurveFunction UnderDeadline(CurveFunction f, const Deadline& deadline, bool& expired) {
+  return [f = std::move(f), &deadline, &expired](double t) {
+    if (expired || deadline.expired()) {
+      expired = true;
+      return std::make_pair(std::nan(""), std::nan(""));
+    }
+    return f(t);
+  };
+}
+
 // Adaptive samples plus the points that matter exactly (axis crossings, the touching ω), merged
 // in t order within the budget.
 std::vector<CurvePoint> SampleWith(const CurveFunction& f, double lo, double hi, int budget, std::vector<double> forced) {
@@ -49,13 +62,16 @@ std::vector<CurvePoint> SampleWith(const CurveFunction& f, double lo, double hi,
   return points;
 }
 
-PlotCurve MikhailovCurve(const std::vector<double>& p, Loop loop, const std::string& member, double g0, int budget) {
+PlotCurve MikhailovCurve(const std::vector<double>& p, Loop loop, const std::string& member, double g0, int budget,
+                         const Deadline& deadline, bool& expired) {
   PlotCurve c{loop, "mikhailov", member, g0, {}};
-  auto f = [&](double omega) {
-    const std::complex<double> v = ValueAt(p, omega);
-    const double scale = 1 + std::abs(v);
-    return std::make_pair(v.real() / scale, v.imag() / scale);
-  };
+  const CurveFunction f = UnderDeadline(
+      [&](double omega) {
+        const std::complex<double> v = ValueAt(p, omega);
+        const double scale = 1 + std::abs(v);
+        return std::make_pair(v.real() / scale, v.imag() / scale);
+      },
+      deadline, expired);
   const auto [lo, hi] = FrequencyRange(p);
   // ω = 0 and the zeros of Re p(jω) and Im p(jω)/ω — where the curve crosses the axes, whose
   // order is the Mikhailov criterion — are drawn exactly.
@@ -85,12 +101,13 @@ Drawn MemberFor(const LoopAnalysis& l, const PreparedMargin* prepared, double g0
   return {"", {}};
 }
 
-void AddCurvesAt(const LoopAnalysis& l, const PreparedMargin* prepared, double g0, int budget, PlotData& out) {
+void AddCurvesAt(const LoopAnalysis& l, const PreparedMargin* prepared, double g0, int budget, PlotData& out,
+                 const Deadline& deadline, bool& expired) {
   const Drawn d = MemberFor(l, prepared, g0);
   if (d.polynomial.size() >= 2 && d.polynomial.back() != 0) {
-    out.mikhailov.push_back(MikhailovCurve(d.polynomial, l.loop, d.label, g0, budget));
+    out.mikhailov.push_back(MikhailovCurve(d.polynomial, l.loop, d.label, g0, budget, deadline, expired));
   }
-  if (!prepared) return;
+  if (!prepared || expired) return;
   const auto [lo, hi] = FrequencyRange(CentreMember(*prepared, g0));
   PlotCurve z{l.loop, prepared->interval ? "tsypkin_polyak" : "zero_exclusion_radius", "midpoint member and its value sets",
               g0, {}};
@@ -99,15 +116,18 @@ void AddCurvesAt(const LoopAnalysis& l, const PreparedMargin* prepared, double g
   std::vector<double> forced;
   if (margin.cause == MarginCause::kCrossing) forced.push_back(margin.frequency);
   if (prepared->interval) {
-    z.points = SampleWith(
-        [&](double omega) {
-          const auto p = TsypkinPolyakPoint(*prepared, g0, omega);
-          return p ? *p : std::make_pair(std::nan(""), std::nan(""));
-        },
-        lo, hi, budget, forced);
-  } else {
-    z.points = SampleWith([&](double omega) { return std::make_pair(omega, ZeroExclusionRadius(*prepared, g0, omega)); },
+    z.points = SampleWith(UnderDeadline(
+                              [&](double omega) {
+                                const auto p = TsypkinPolyakPoint(*prepared, g0, omega);
+                                return p ? *p : std::make_pair(std::nan(""), std::nan(""));
+                              },
+                              deadline, expired),
                           lo, hi, budget, forced);
+  } else {
+    z.points = SampleWith(
+        UnderDeadline([&](double omega) { return std::make_pair(omega, ZeroExclusionRadius(*prepared, g0, omega)); },
+                      deadline, expired),
+        lo, hi, budget, forced);
   }
   out.z.push_back(std::move(z));
 }
@@ -121,7 +141,9 @@ Status PlotOptions::Validate() const {
   return Status::Ok();
 }
 
-PlotData MakePlots(const AnalysisResult& result, const PlotOptions& options) {
+StatusOr<PlotData> MakePlots(const AnalysisResult& result, const PlotOptions& options, const Deadline& deadline) {
+  constexpr const char* kStage = "the plots";
+  bool expired = false;
   PlotData out;
   const int budget = options.point_budget;
   std::vector<double> requested(options.at_g0.begin(),
@@ -135,8 +157,9 @@ PlotData MakePlots(const AnalysisResult& result, const PlotOptions& options) {
     } else if (l->g_lower) {
       g_lower = l->g_lower->value.ToDouble();
     }
-    if (g_lower && *g_lower > 0) AddCurvesAt(*l, pm, *g_lower, budget, out);
-    for (double g0 : requested) AddCurvesAt(*l, pm, g0, budget, out);
+    if (g_lower && *g_lower > 0) AddCurvesAt(*l, pm, *g_lower, budget, out, deadline, expired);
+    for (double g0 : requested) AddCurvesAt(*l, pm, g0, budget, out, deadline, expired);
+    if (expired) return deadline.Check(kStage);
     if (!pm) continue;
     double lo = 1e-2, hi = 1e4;
     std::vector<double> anchors = requested;
@@ -146,12 +169,14 @@ PlotData MakePlots(const AnalysisResult& result, const PlotOptions& options) {
       hi = *std::max_element(anchors.begin(), anchors.end()) * 10;
     }
     PlotCurve m{l->loop, "margin", "ρ(g0)", 0, {}};
-    m.points = SampleCurve(
-        [&](double g0) {
-          const Margin r = RobustnessMargin(*pm, g0);
-          return std::make_pair(g0, r.value ? *r.value : std::nan(""));
-        },
-        lo, hi, budget, true);
+    m.points = SampleCurve(UnderDeadline(
+                               [&](double g0) {
+                                 const Margin r = RobustnessMargin(*pm, g0);
+                                 return std::make_pair(g0, r.value ? *r.value : std::nan(""));
+                               },
+                               deadline, expired),
+                           lo, hi, budget, true);
+    if (expired) return deadline.Check(kStage);
     out.margin.push_back(std::move(m));
   }
   return out;

@@ -45,7 +45,10 @@ struct PlotData {
 
 // Plots for an analysis. Loops whose family is neither interval nor affine, or that are unstable
 // for every g0 (a shared unstable factor), get no z or margin curve. Cost: about
-// point_budget·(curves) polynomial evaluations plus point_budget margin evaluations per loop.
-PlotData MakePlots(const AnalysisResult& result, const PlotOptions& options);
+// point_budget·(curves) polynomial evaluations plus point_budget margin evaluations per loop —
+// up to a second at degree 40 and 2,000 points, so `deadline` (the request's) is looked at before
+// every evaluation: DeadlineExceeded within one evaluation of its passing, no partial plots.
+StatusOr<PlotData> MakePlots(const AnalysisResult& result, const PlotOptions& options,
+                             const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

@@ -62,13 +62,16 @@ std::vector<std::complex<double>> NumericRoots(const std::vector<Rational>& a) {
   return roots;
 }
 
-StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& f, const Rational& g0, bool interval_structure) {
+StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& f, const Rational& g0, bool interval_structure,
+                                             const Deadline& deadline) {
+  constexpr const char* kStage = "the witness search";
   const int m = static_cast<int>(f.parameters.size());
   if (m > 20) return InvalidArgument("too many parameters for a witness search");
   if (interval_structure) {
     // The Kharitonov polynomials are members: realise each bound with the parameters' bounds.
     const std::vector<AffineCoefficient> form = AffineForm(f);
     for (KharitonovLabel label : kKharitonovLabels) {
+      DOB_RETURN_IF_ERROR(deadline.Check(kStage));
       std::vector<Rational> point(static_cast<std::size_t>(m));
       for (std::size_t j = 0; j < point.size(); ++j) point[j] = f.parameters[j].lo;
       for (std::size_t k = 0; k < form.size(); ++k) {
@@ -83,6 +86,7 @@ StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& f, const Ra
     }
   }
   for (unsigned corner = 0; corner < (1u << m); ++corner) {
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
     std::vector<Rational> point = CornerPoint(f, corner);
     if (!IsHurwitz(MemberAt(f, g0, point))) return std::optional<Witness>(MakeWitness(f, point, g0, false));
   }
@@ -92,6 +96,7 @@ StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& f, const Ra
   for (int j = 0; j < m; ++j) {
     for (unsigned corner = 0; corner < (1u << m); ++corner) {
       if ((corner >> j) & 1u) continue;
+      DOB_RETURN_IF_ERROR(deadline.Check(kStage));
       std::vector<Rational> point = CornerPoint(f, corner);
       const UncertainParameter& q = f.parameters[static_cast<std::size_t>(j)];
       // Δ_{n−1} along the edge as a polynomial in κ: the coefficients are affine in κ.
@@ -101,32 +106,39 @@ StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& f, const Ra
       const std::vector<Rational> at_hi = MemberAt(f, g0, point);
       std::vector<Polynomial> along;
       for (std::size_t k = 0; k < at_lo.size(); ++k) along.push_back(Polynomial({at_lo[k], at_hi[k] - at_lo[k]}));
-      const Polynomial d = HurwitzDeterminant(along, n - 1);
+      DOB_ASSIGN_OR_RETURN(const Polynomial d, HurwitzDeterminant(along, n - 1, deadline));
       if (d.is_zero()) {
         point[static_cast<std::size_t>(j)] = (q.lo + q.hi) / 2;
         return std::optional<Witness>(MakeWitness(f, point, g0, true));
       }
-      DOB_ASSIGN_OR_RETURN(std::vector<AlgebraicNumber> roots, IsolateRealRoots(d));
+      DOB_ASSIGN_OR_RETURN(const std::vector<AlgebraicNumber> all, IsolateRealRoots(d, deadline));
       const int end_sign = sgn(d.Evaluate(0));
-      for (const auto& r : roots) {
-        if (Compare(r, AlgebraicNumber(Rational(0))) < 0 || Compare(r, AlgebraicNumber(Rational(1))) > 0) continue;
-        // A strictly unstable member: a rational κ next to the root where Δ has the other sign.
-        AlgebraicNumber x = r;
-        for (int attempt = 0; attempt < 60; ++attempt) {
-          x.RefineToWidth(Rational(1, Integer(1) << (attempt + 4)));
-          for (const Rational& kappa : {x.lower(), x.upper()}) {
-            if (kappa < 0 || kappa > 1 || sgn(d.Evaluate(kappa)) != -end_sign) continue;
+      std::vector<const AlgebraicNumber*> roots;  // those in [0, 1], ascending
+      for (const auto& r : all) {
+        if (Compare(r, AlgebraicNumber(Rational(0))) >= 0 && Compare(r, AlgebraicNumber(Rational(1))) <= 0) roots.push_back(&r);
+      }
+      // A strictly unstable member: the simplest κ of a gap between consecutive roots (0 and 1
+      // closing the ends) where Δ has the other sign than at the ends — deep inside its gap, so
+      // that the instability shows in the member's numeric roots too, not only in an exact sign
+      // next to a root (the roots' intervals are narrow).
+      Rational from(0);
+      for (std::size_t i = 0; i <= roots.size(); ++i) {
+        const Rational to = i < roots.size() ? std::min(roots[i]->lower(), Rational(1)) : Rational(1);
+        if (from < to) {
+          const Rational kappa = SimplestBetween(from, to);
+          if (sgn(d.Evaluate(kappa)) == -end_sign) {
             point[static_cast<std::size_t>(j)] = q.lo + kappa * (q.hi - q.lo);
             return std::optional<Witness>(MakeWitness(f, point, g0, false));
           }
-          if (x.is_rational()) break;
         }
-        // A tangential zero: the member at the root itself is marginal. Only a rational root
-        // gives an exact member; an irrational one has no rational member that shows it.
-        if (r.is_rational()) {
-          point[static_cast<std::size_t>(j)] = q.lo + r.lower() * (q.hi - q.lo);
-          return std::optional<Witness>(MakeWitness(f, point, g0, true));
-        }
+        if (i < roots.size()) from = std::max(roots[i]->upper(), Rational(0));
+      }
+      // Only tangential zeros: the member at such a root is marginal. Only a rational root gives
+      // an exact member; an irrational one has no rational member that shows it.
+      for (const AlgebraicNumber* r : roots) {
+        if (!r->is_rational()) continue;
+        point[static_cast<std::size_t>(j)] = q.lo + r->lower() * (q.hi - q.lo);
+        return std::optional<Witness>(MakeWitness(f, point, g0, true));
       }
     }
   }

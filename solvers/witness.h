@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/family.h"
+#include "polynomial/deadline.h"
 #include "polynomial/status.h"
 
 namespace dob {
@@ -35,9 +36,11 @@ struct Witness {
 // stable there, by the Edge theorem, for an affine family), and also when the only failing
 // members sit at an irrational point of an edge where Δ_{n−1} touches zero without changing
 // sign (no member with rational parameters shows that). Requires an interval or affine
-// family. Cost: up to 2^m vertex tests and m·2^(m−1) κ-root isolations.
+// family. DeadlineExceeded when `deadline` passes (looked at before every Kharitonov polynomial,
+// vertex and edge, and inside each edge's determinant, isolation and refinement). Cost: up to
+// 2^m vertex tests and m·2^(m−1) κ-root isolations.
 StatusOr<std::optional<Witness>> FindWitness(const PolynomialFamily& family, const Rational& g0,
-                                             bool interval_structure);
+                                             bool interval_structure, const Deadline& deadline = Deadline::Never());
 
 // The condition a polynomial (ascending, nominal degree kept) violates, in words with exact
 // values; empty when it is Hurwitz.

@@ -1,7 +1,6 @@
 #include "solvers/worst_case.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -94,21 +93,11 @@ Rational NearbyRational(double x, const Rational& lo, const Rational& hi) {
 
 StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& family, const Rational& g0,
                                                     const WorstCaseOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  if (!(options.deadline_ms >= 0) || !std::isfinite(options.deadline_ms)) {
-    return InvalidArgument("deadline_ms must be non-negative (0 = none)");
-  }
-  // One end time for every stage (vertices, exact checks, NLopt): a large family's member costs
+  // One deadline for every stage (vertices, exact checks, NLopt): a large family's member costs
   // milliseconds, so 2^10 vertices alone can take seconds.
-  const Clock::time_point start = Clock::now();
-  const std::optional<Clock::time_point> end =
-      options.deadline_ms > 0 ? std::optional(start + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double, std::milli>(options.deadline_ms)))
-                              : std::nullopt;
-  const auto expired = [&] { return end && Clock::now() >= *end; };
-  const auto overrun = [&](const char* stage) {
-    return Status(StatusCode::kDeadlineExceeded, std::string("the worst-case search ran out of its time during ") + stage);
-  };
+  const Deadline& deadline = options.deadline;
+  const auto expired = [&] { return deadline.expired(); };
+  const auto overrun = [&](const char* stage) { return deadline.Check(stage); };  // expired: never OK
   const size_t m = family.parameters.size();
   WorstCaseResult out;
   DoubleFamily f = ToDoubleFamily(family, g0);
@@ -139,7 +128,7 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
   consider(mid);
   if (m <= 10) {
     for (unsigned long mask = 0; mask < (1UL << m); ++mask) {
-      if (expired()) return overrun("the vertices");
+      if (expired()) return overrun("the worst-case search's vertices");
       std::vector<double> q(m);
       for (size_t j = 0; j < m; ++j) q[j] = (mask >> j) & 1 ? hi[j] : lo[j];
       consider(q);
@@ -179,7 +168,7 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
     out.message = "a destabilising member among the centre and the vertices, verified exactly";
     return out;
   }
-  if (timed_out) return overrun("the exact checks");
+  if (timed_out) return overrun("the worst-case search's exact checks");
   if (m > 0) {
     BoxProblem problem;
     problem.lo = lo;
@@ -189,10 +178,8 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
     OptimizerOptions o;
     o.seed = options.seed;
     o.max_evaluations = options.max_evaluations;
-    if (end) {
-      if (expired()) return overrun("the vertices");
-      o.deadline_ms = std::chrono::duration<double, std::milli>(*end - Clock::now()).count();
-    }
+    if (expired()) return overrun("the worst-case search's vertices");
+    o.deadline = deadline;
     StatusOr<OptimumResult> r = MinimizeNlopt(problem, o);
     if (!r.ok()) return r.status();
     out.solver += ", " + r->solver;
@@ -200,9 +187,9 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
       out.message = "a destabilising member found by NLopt, verified exactly";
       return out;
     }
-    if (timed_out) return overrun("the exact checks");
+    if (timed_out) return overrun("the worst-case search's exact checks");
     // NLopt stops at the deadline and reports a result; a cut-short search has not earned "none found".
-    if (expired()) return overrun("NLopt");
+    if (expired()) return overrun("the worst-case search's NLopt stage");
   }
   out.message = "no destabilising member found after " + std::to_string(out.evaluations) +
                 " numeric evaluations (centre, vertices, NLopt with seed " + std::to_string(options.seed) +

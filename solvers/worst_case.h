@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/family.h"
+#include "polynomial/deadline.h"
 #include "solvers/witness.h"
 
 namespace dob {
@@ -23,7 +24,9 @@ namespace dob {
 struct WorstCaseOptions {
   unsigned seed = 1;
   int max_evaluations = 4000;  // NLopt's budget (vertices and centre come on top)
-  double deadline_ms = 0;      // 0 = none
+  // When the search must stop (polynomial/deadline.h): checked before every vertex and every
+  // exact check, and by NLopt at every evaluation. Never() by default.
+  Deadline deadline = Deadline::Never();
 };
 
 struct WorstCaseResult {
@@ -37,7 +40,9 @@ struct WorstCaseResult {
 };
 
 // Searches the family at the fixed value g0 of variable 1 (0 when the family does not use it).
-// Cost: up to 2^min(m,10) + 1 + max_evaluations root computations of degree n, O(n³) each.
+// DeadlineExceeded when options.deadline passes (or is cancelled) before the search is done: a
+// search cut short never reports "no destabilising member found". Cost: up to 2^min(m,10) + 1 +
+// max_evaluations root computations of degree n, O(n³) each, and at most 20 exact checks.
 StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& family, const Rational& g0,
                                                     const WorstCaseOptions& options = {});
 

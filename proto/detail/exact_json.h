@@ -4,7 +4,8 @@
 // {polynomial: integer coefficients in descending powers, primitive, positive leading
 // coefficient, square-free; interval: two 10-digit decimals that isolate the number; decimal:
 // 30 digits; rational: "p/q" when the number is rational} and the nearest double. One refinement
-// to 1e-32 serves all of them.
+// to 1e-32 serves all of them; for a root of a defining polynomial of degree ~10³ with
+// thousand-digit coefficients it takes seconds, so it runs under the request's deadline.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "polynomial/algebraic_number.h"
+#include "polynomial/deadline.h"
+#include "polynomial/status.h"
 
 namespace dob::detail {
 
@@ -30,10 +33,12 @@ struct ExactForms {
 };
 
 // `refined` (optional) receives the number refined to 1e-32, for later decimal forms at no cost.
-inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumber* refined = nullptr) {
+// DeadlineExceeded when `deadline` passes during the refinement (looked at before every step).
+inline StatusOr<ExactForms> ComputeExactForms(const AlgebraicNumber& number, const Deadline& deadline,
+                                              AlgebraicNumber* refined = nullptr) {
   static const Rational kWidth(1, Integer("100000000000000000000000000000000"));  // 1e-32
   AlgebraicNumber x = number;
-  x.RefineToWidth(kWidth);
+  DOB_RETURN_IF_ERROR(x.RefineToWidth(kWidth, deadline));
   Json out = Json::object();
   out.get_ref<Json::object_t&>().reserve(4);  // members live in a vector: no regrowth
   Json coefficients = Json::array();
@@ -49,7 +54,7 @@ inline ExactForms ComputeExactForms(const AlgebraicNumber& number, AlgebraicNumb
   if (x.is_rational()) out["rational"] = ToString(x.lower());
   const double value = x.ToDouble();
   if (refined != nullptr) *refined = std::move(x);
-  return {value, std::move(out)};
+  return ExactForms{value, std::move(out)};
 }
 
 // The exact forms of the numbers of one response, each computed once: the same endpoint appears
@@ -63,17 +68,18 @@ class ExactFormsMemo {
     ExactForms forms;
   };
 
-  const Entry& Of(const AlgebraicNumber& x) {
+  // The entry of x, computed under `deadline` when new (DeadlineExceeded as ComputeExactForms).
+  StatusOr<const Entry*> Of(const AlgebraicNumber& x, const Deadline& deadline) {
     for (const Entry& e : entries_) {
       if (e.number.lower() == x.lower() && e.number.upper() == x.upper() &&
           e.number.defining_polynomial() == x.defining_polynomial()) {
-        return e;
+        return &e;
       }
     }
     AlgebraicNumber refined;  // filled by ComputeExactForms
-    ExactForms forms = ComputeExactForms(x, &refined);
+    DOB_ASSIGN_OR_RETURN(ExactForms forms, ComputeExactForms(x, deadline, &refined));
     entries_.push_back({x, std::move(refined), std::move(forms)});
-    return entries_.back();
+    return &entries_.back();
   }
 
  private:

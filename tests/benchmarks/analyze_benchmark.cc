@@ -170,7 +170,7 @@ void BM_EncodePaperInterval(benchmark::State& state) {
   dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(request->problem, options);
   if (!result.ok()) return Fail(state, "Analyze: " + result.status().message());
   for (auto _ : state) {
-    std::string json = dob::EncodeAnalysis(*result);
+    std::string json = dob::EncodeAnalysis(*result).value();
     benchmark::DoNotOptimize(json);
   }
   state.SetItemsProcessed(state.iterations());
@@ -281,7 +281,7 @@ void PlotsExample(benchmark::State& state, const char* name) {
   plot_options.at_g0 = {200};
   size_t points = 0;
   for (auto _ : state) {
-    dob::PlotData plots = dob::MakePlots(result, plot_options);
+    dob::PlotData plots = dob::MakePlots(result, plot_options).value();
     points = 0;
     for (const auto* list : {&plots.mikhailov, &plots.z, &plots.margin}) {
       for (const auto& c : *list) points += c.points.size();

@@ -57,7 +57,8 @@ inline FamilyDecodeLimits SmallFamilyDecodeLimits() {
 }
 
 // A decoder may refuse an input only as invalid, over a limit or unsupported; Internal (a caught
-// library exception) or DeadlineExceeded (decoding has no deadline) is a finding.
+// library exception) or DeadlineExceeded is a finding: the harnesses decode without a deadline
+// (Deadline::Never(), the decoders' default), so nothing may run out of time there.
 inline void CheckDecodeStatus(const Status& status, std::string_view input) {
   switch (status.code()) {
     case StatusCode::kOk:

@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "tests/deadline_bounds.h"
 
 namespace dob {
 namespace {
@@ -274,6 +279,37 @@ TEST(ParseExpressionTest, WorkBudgetSharedAcrossCalls) {
   EXPECT_EQ(second.status().code(), StatusCode::kLimitExceeded);
   EXPECT_NE(second.status().message().find("(46 spent before this one)"), std::string::npos) << second.status().message();
   EXPECT_TRUE(ParseExpression("q1 + q2", kQ, tight, &spent).ok());  // a few cheap units still fit
+}
+
+// The expansion looks at the deadline before every sum and product and between the slices of a
+// large product: a passed deadline stops the first operation, and (q1+…+q8+1)^10 — 43,758 terms
+// with the limits raised, seconds of expansion and one large product per step — stops within the
+// slack of a 50 ms one, or of a client leaving after 50 ms.
+TEST(ParseExpressionTest, ExpansionKeepsTheDeadline) {
+  EXPECT_ERROR(ParseExpression("(q1+q2)*q3", kQ, {}, nullptr, Deadline::In(std::chrono::milliseconds(0))).status(),
+               kDeadlineExceeded, "expansion");
+  ExpressionLimits generous;
+  generous.max_terms = 1000000;
+  generous.max_work = 1000000000;
+  const std::vector<std::string> eight = {"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8"};
+  const std::string big = "(q1+q2+q3+q4+q5+q6+q7+q8+1)^10";
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(ParseExpression(big, eight, generous, nullptr, Deadline::In(std::chrono::milliseconds(50))).status().code(),
+            StatusCode::kDeadlineExceeded);
+  EXPECT_LT(testing::MillisecondsSince(start), 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancelled->store(true);
+  });
+  start = std::chrono::steady_clock::now();
+  const Status s = ParseExpression(big, eight, generous, nullptr,
+                                   Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled))
+                       .status();
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  EXPECT_ERROR(s, kDeadlineExceeded, "client went away");
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 TEST(ParseExpressionTest, ExcessiveDepth) {

@@ -1,7 +1,15 @@
-// Hurwitz determinants against closed forms, and the exact Hurwitz test on known root sets.
+// Hurwitz determinants against closed forms, and the exact Hurwitz test on known root sets;
+// the determinants in g0 under a deadline.
 #include "polynomial/hurwitz.h"
 
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include "tests/deadline_bounds.h"
 
 namespace dob {
 namespace {
@@ -54,13 +62,13 @@ TEST(HurwitzDeterminantTest, OrlandoFormula) {
 TEST(HurwitzDeterminantTest, PolynomialCoefficientsByInterpolation) {
   // the paper's inner loop Kharitonov polynomial (+-): a0 = 20g, a1 = 12 + 8g, a2 = 3 + g, a3 = 8
   std::vector<Polynomial> a = {Polynomial({0, 20}), Polynomial({12, 8}), Polynomial({3, 1}), Polynomial({8})};
-  Polynomial d2 = HurwitzDeterminant(a, 2);
+  Polynomial d2 = HurwitzDeterminant(a, 2).value();
   EXPECT_EQ(d2, Polynomial({36, -124, 8}));  // (3+g)(12+8g) − 160g = 4(2g² − 31g + 9)
   for (int g = -3; g <= 7; ++g) {
     std::vector<Rational> at;
     for (const auto& c : a) at.push_back(c.Evaluate(g));
     EXPECT_EQ(d2.Evaluate(g), HurwitzDeterminant(at, 2));
-    EXPECT_EQ(HurwitzDeterminant(a, 3).Evaluate(g), HurwitzDeterminant(at, 3));
+    EXPECT_EQ(HurwitzDeterminant(a, 3).value().Evaluate(g), HurwitzDeterminant(at, 3));
   }
 }
 
@@ -72,7 +80,7 @@ TEST(HurwitzDeterminantTest, RationalCoefficientsOfHigherDegree) {
                                Polynomial({0, Rational(7, 4), Rational(1, 3)}), Polynomial({Rational(11, 13), -1}),
                                Polynomial({5, 0, Rational(-2, 11)})};
   for (int k = 1; k <= 6; ++k) {
-    const Polynomial d = HurwitzDeterminant(a, k);
+    const Polynomial d = HurwitzDeterminant(a, k).value();
     for (const Rational& g : {Rational(1, 3), Rational(-5, 2), Rational(7, 11), Rational(0), Rational(19, 4)}) {
       std::vector<Rational> at;
       for (const auto& c : a) at.push_back(c.Evaluate(g));
@@ -85,12 +93,67 @@ TEST(HurwitzDeterminantTest, RationalCoefficientsOfHigherDegree) {
 // k = 2: 2!·4(2g² − 31g + 9).
 TEST(HurwitzDeterminantTest, ScaledIntegerForm) {
   const std::vector<std::vector<Integer>> a = {{0, 20}, {12, 8}, {3, 1}, {8, 0}};
-  EXPECT_EQ(ScaledHurwitzDeterminant(a, 2), (std::vector<Integer>{72, -248, 16}));
+  EXPECT_EQ(ScaledHurwitzDeterminant(a, 2).value(), (std::vector<Integer>{72, -248, 16}));
   const std::vector<Polynomial> rational = {Polynomial({0, 20}), Polynomial({12, 8}), Polynomial({3, 1}), Polynomial({8})};
-  const std::vector<Integer> d3 = ScaledHurwitzDeterminant(a, 3);  // 3! · Δ3
-  const Polynomial expected = HurwitzDeterminant(rational, 3) * Rational(6);
+  const std::vector<Integer> d3 = ScaledHurwitzDeterminant(a, 3).value();  // 3! · Δ3
+  const Polynomial expected = HurwitzDeterminant(rational, 3).value() * Rational(6);
   ASSERT_EQ(static_cast<int>(d3.size()) - 1, expected.degree());
   for (int i = 0; i <= expected.degree(); ++i) EXPECT_EQ(Rational(d3[static_cast<std::size_t>(i)]), expected.coefficient(i));
+}
+
+// The Bareiss determinant against Vandermonde's closed form ∏_{i<j} (x_j − x_i), and 0×0 = 1.
+TEST(HurwitzDeterminantTest, IntegerDeterminantOfVandermonde) {
+  const std::vector<long> x = {-3, 1, 2, 7, 11, 40};
+  std::vector<std::vector<Integer>> m(x.size(), std::vector<Integer>(x.size()));
+  Integer expected = 1;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    Integer power = 1;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      m[i][j] = power;
+      power *= x[i];
+    }
+    for (std::size_t k = i + 1; k < x.size(); ++k) expected *= x[k] - x[i];
+  }
+  EXPECT_EQ(IntegerDeterminant(m).value(), expected);
+  EXPECT_EQ(IntegerDeterminant({}).value(), 1);
+  m[2] = m[4];  // two equal rows
+  EXPECT_EQ(IntegerDeterminant(m).value(), 0);
+}
+
+// Δ_29 of the degree-30 family C(30,k)·(g+1)^(30−k) + g²·(k mod 3) (the issue's, without its
+// parameters) is 871 minors of 29×29 with thousand-digit entries: seconds. A 50 ms deadline, or
+// a client leaving after 50 ms, stops it within the slack.
+TEST(HurwitzDeterminantTest, DeterminantsInG0KeepTheDeadline) {
+  std::vector<std::vector<Integer>> a(31);
+  for (int k = 0; k <= 30; ++k) {
+    Integer c;
+    mpz_bin_uiui(c.get_mpz_t(), 30, static_cast<unsigned long>(k));
+    a[static_cast<std::size_t>(k)].assign(31, Integer(0));
+    for (int i = 0; i <= 30 - k; ++i) {
+      Integer b;
+      mpz_bin_uiui(b.get_mpz_t(), static_cast<unsigned long>(30 - k), static_cast<unsigned long>(i));
+      a[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = c * b;
+    }
+    a[static_cast<std::size_t>(k)][2] += k % 3;
+  }
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(ScaledHurwitzDeterminant(a, 29, Deadline::In(std::chrono::milliseconds(50))).status().code(),
+            StatusCode::kDeadlineExceeded);
+  EXPECT_LT(testing::MillisecondsSince(start), 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+  std::vector<Polynomial> rational;
+  for (const auto& c : a) rational.push_back(FromIntegerCoefficients(c));
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancelled->store(true);
+  });
+  start = std::chrono::steady_clock::now();
+  StatusOr<Polynomial> d = HurwitzDeterminant(rational, 29, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  EXPECT_EQ(d.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(d.status().message().find("client went away"), std::string::npos) << d.status().message();
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 // ValuesAtNodes against exact evaluation: small coefficients (128-bit Horner), coefficients
@@ -105,7 +168,7 @@ TEST(HurwitzDeterminantTest, ValuesAtNodesAreTheValues) {
       {Integer("-36893488147419103232"), 1, Integer("36893488147419103233")},
   };
   const int k = 3, d = 20;
-  const std::vector<std::vector<Integer>> values = ValuesAtNodes(polynomials, k, d);
+  const std::vector<std::vector<Integer>> values = ValuesAtNodes(polynomials, k, d).value();
   ASSERT_EQ(values.size(), polynomials.size());
   for (std::size_t j = 0; j < polynomials.size(); ++j) {
     ASSERT_EQ(values[j].size(), static_cast<std::size_t>(k * d) + 1);
@@ -143,7 +206,7 @@ TEST(HurwitzDeterminantTest, ScaledClosedFormsAgreeWithElimination) {
         for (int i = 0; i <= d; ++i) c.push_back(coefficient(size));
       }
       const int k = n - 1;
-      const std::vector<Integer> u = ScaledHurwitzDeterminant(a, k);
+      const std::vector<Integer> u = ScaledHurwitzDeterminant(a, k).value();
       Integer factorial;
       mpz_fac_ui(factorial.get_mpz_t(), static_cast<unsigned long>(k * d));
       for (const Rational& g : {Rational(1, 3), Rational(-7, 2), Rational(5), Rational(11, 4)}) {

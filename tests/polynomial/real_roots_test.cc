@@ -1,11 +1,18 @@
-// Exact real-root isolation (CGAL's algebraic kernel) and algebraic numbers.
+// Exact real-root isolation (Sturm sequences and Descartes' method in integers) and algebraic
+// numbers: against roots known by construction, and every long step under a deadline.
 #include "polynomial/real_roots.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <random>
+#include <thread>
 #include <utility>
+
+#include "tests/deadline_bounds.h"
 
 namespace dob {
 namespace {
@@ -145,10 +152,11 @@ TEST(RealRootsTest, PositiveRootSetAgreesWithSeparateIsolation) {
 }
 
 // Square-free polynomials of degree 3–6 with several sign variations, whose positive roots are
-// counted and parted by the Sturm sequence (or handed to CGAL when bisection cannot part them):
-// against every root isolated by CGAL on the whole line. The families are the hard ones for a
-// bisection: two positive roots 2^-k apart (k up to 80: the 64-bisection cap is hit and CGAL
-// takes over), a root exactly at a power of two (a bisection point), a positive pair of
+// counted and parted by the Sturm sequence (or handed to Descartes' method when bisection cannot
+// part them): against every root isolated on the whole line (IsolateRealRoots: both half-lines
+// by Descartes' method), and each is a root (SignAt). The families are the hard ones for a
+// bisection: two positive roots 2^-k apart (k up to 80: the 64-bisection cap is hit and
+// Descartes' method takes over), a root exactly at a power of two (a bisection point), a positive pair of
 // complex roots close to the axis (no positive root; the count must say 0), and random
 // integer coefficients.
 TEST(RealRootsTest, SeveralSignVariationsAgreeWithWholeLineIsolation) {
@@ -231,6 +239,138 @@ TEST(RealRootsTest, CountRealRootsInAgreesWithIsolation) {
     }
     EXPECT_EQ(CountRealRootsIn(q, a, b), expected) << "trial " << trial << ": " << q.ToString() << " on [" << a << ", " << b << "]";
   }
+}
+
+// Products of factors whose roots are known by construction — q·x − p with q up to 8 (so that
+// dyadic roots such as 3/4 fall exactly on bisection points of Descartes' method), x² − c with c
+// not a square (±√c) and x² + c (none) — of degree 7 to 24: the positive roots are exactly those
+// of the factors (rational ones come back rational), IsolateRealRoots adds the negative ones and
+// 0 (x as a factor), and a repeated factor changes nothing.
+TEST(RealRootsTest, DescartesFindsRootsKnownByConstruction) {
+  std::mt19937 rng(777);
+  std::uniform_int_distribution<int> numerator(-12, 12), denominator(1, 8), square(2, 30), count(3, 8);
+  int checked = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Polynomial p = Polynomial::Constant(1);
+    std::vector<AlgebraicNumber> roots;  // every real root, each once
+    const auto known = [&roots](const AlgebraicNumber& x) {
+      for (const auto& r : roots) {
+        if (Compare(r, x) == 0) return true;
+      }
+      return false;
+    };
+    const int factors = count(rng);
+    for (int k = 0; k < factors; ++k) {
+      const int kind = static_cast<int>(rng() % 3);
+      if (kind == 0) {
+        const Rational r = MakeRational(numerator(rng), denominator(rng));
+        p *= Polynomial({-r.get_num(), r.get_den()});
+        if (!known(AlgebraicNumber(r))) roots.emplace_back(r);
+      } else {
+        int c = square(rng);
+        if (static_cast<int>(std::sqrt(c)) * static_cast<int>(std::sqrt(c)) == c) ++c;
+        p *= Polynomial({kind == 1 ? -c : c, 0, 1});
+        if (kind == 2) continue;
+        for (int sign : {-1, 1}) {  // ±√c, isolated by hand in (1, c) or (−c, −1)
+          const AlgebraicNumber x(Polynomial({-c, 0, 1}), sign > 0 ? Rational(1) : Rational(-c), sign > 0 ? Rational(c) : Rational(-1));
+          if (!known(x)) roots.push_back(x);
+        }
+      }
+    }
+    if (trial % 5 == 0) p *= Polynomial({Rational(0), Rational(1)});  // x: a root at 0
+    if (trial % 5 == 0 && !known(AlgebraicNumber(Rational(0)))) roots.emplace_back(Rational(0));
+    if (trial % 7 == 0) p *= p;                                        // every root twice
+    if (p.degree() < 7) p *= Polynomial({5, 0, 0, 0, 0, 0, 1});        // x⁶ + 5: no real root
+    std::sort(roots.begin(), roots.end(), [](const AlgebraicNumber& a, const AlgebraicNumber& b) { return Compare(a, b) < 0; });
+    StatusOr<std::vector<AlgebraicNumber>> all = IsolateRealRoots(p);
+    ASSERT_TRUE(all.ok()) << all.status().message();
+    ASSERT_EQ(all->size(), roots.size()) << trial << ": " << p.ToString();
+    std::vector<AlgebraicNumber> positive;
+    for (std::size_t k = 0; k < roots.size(); ++k) {
+      EXPECT_EQ(Compare((*all)[k], roots[k]), 0) << trial << " root " << k;
+      EXPECT_EQ((*all)[k].is_rational(), roots[k].is_rational()) << trial << " root " << k;
+      if (Compare(roots[k], AlgebraicNumber(Rational(0))) > 0) positive.push_back(roots[k]);
+      ++checked;
+    }
+    StatusOr<PositiveRootSet> set = IsolatePositiveRoots({p});
+    ASSERT_TRUE(set.ok());
+    ASSERT_EQ(set->roots.size(), positive.size()) << trial << ": " << p.ToString();
+    for (std::size_t k = 0; k < positive.size(); ++k) EXPECT_EQ(Compare(set->roots[k], positive[k]), 0) << trial;
+  }
+  EXPECT_GT(checked, 400);
+}
+
+// Equal numbers from different defining polynomials compare equal (√2 of x² − 2, of
+// (x² − 2)(x − 3) and of (x² − 2)(x² − 3), with overlapping intervals); distinct ones whose
+// intervals overlap are parted (√2 against √(2 + 10⁻²⁰)); rationals against √2 by one sign.
+TEST(RealRootsTest, CompareDecidesEqualityAcrossPolynomials) {
+  const Polynomial x2m2({-2, 0, 1});
+  const AlgebraicNumber a(x2m2, 1, 2);
+  const AlgebraicNumber b(x2m2 * Polynomial({-3, 1}), 1, 2);
+  const AlgebraicNumber c(x2m2 * Polynomial({-3, 0, 1}), MakeRational(7, 5), MakeRational(3, 2));
+  EXPECT_EQ(Compare(a, b), 0);
+  EXPECT_EQ(Compare(b, c), 0);
+  const Rational tiny = Rational(1) / Rational(Integer("100000000000000000000"));
+  const AlgebraicNumber near(Polynomial({-2 - tiny, 0, 1}), 1, 2);  // √(2 + 10⁻²⁰) > √2
+  EXPECT_EQ(Compare(a, near), -1);
+  EXPECT_EQ(Compare(near, b), 1);
+  const AlgebraicNumber sqrt3(Polynomial({-3, 0, 1}), 1, 2);
+  EXPECT_EQ(Compare(c, sqrt3), -1);
+  EXPECT_EQ(Compare(a, AlgebraicNumber(MakeRational(99, 70))), -1);   // 99/70 = 1.41428… > √2
+  EXPECT_EQ(Compare(AlgebraicNumber(MakeRational(140, 99)), a), -1);  // 140/99 = 1.41414… < √2
+  EXPECT_EQ(Compare(a, AlgebraicNumber(MakeRational(3, 2))), -1);
+  StatusOr<int> cancelled = Compare(a, near, Deadline::In(std::chrono::milliseconds(0)));
+  EXPECT_EQ(cancelled.status().code(), StatusCode::kDeadlineExceeded);  // would need refinement
+}
+
+// The sign of a polynomial at √2: 0 when it has √2 as a root, else that of its value —
+// x − 1.414 (+), x³ − 3 (2√2 − 3 < 0), x² − 2 − 10⁻³⁰ (−10⁻³⁰).
+TEST(RealRootsTest, SignAtAnIrrationalNumber) {
+  const AlgebraicNumber root2(Polynomial({-2, 0, 1}), 1, 2);
+  EXPECT_EQ(SignAt(Polynomial({-2, 0, 1}) * Polynomial({5, 1}), root2), 0);
+  EXPECT_EQ(SignAt(Polynomial({MakeRational(-1414, 1000), 1}), root2), 1);
+  EXPECT_EQ(SignAt(Polynomial({-3, 0, 0, 1}), root2), -1);
+  EXPECT_EQ(SignAt(Polynomial({-3, 0, 0, 1}) * Rational(-1), root2), 1);
+  const Rational tiny = Rational(1) / Rational(Integer("1000000000000000000000000000000"));
+  EXPECT_EQ(SignAt(Polynomial({-2 - tiny, 0, 1}), root2), -1);
+  EXPECT_EQ(SignAt(Polynomial::Constant(-4), root2), -1);
+}
+
+// x²⁰⁰ − 2(1000x − 1)² has two positive roots about 10⁻³⁰⁰ apart, so Descartes' method bisects
+// hundreds of times with numbers of hundreds of thousands of bits: minutes. A 50 ms deadline, or
+// a client that leaves after 50 ms, stops it within the slack.
+TEST(RealRootsTest, IsolationStopsAtTheDeadline) {
+  const Polynomial hard = Polynomial::Monomial(1, 200) - Polynomial({-1, 1000}) * Polynomial({-1, 1000}) * Rational(2);
+  auto start = std::chrono::steady_clock::now();
+  StatusOr<PositiveRootSet> r = IsolatePositiveRoots({hard}, nullptr, Deadline::In(std::chrono::milliseconds(50)));
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_LT(testing::MillisecondsSince(start), 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancelled->store(true);
+  });
+  start = std::chrono::steady_clock::now();
+  StatusOr<std::vector<AlgebraicNumber>> all =
+      IsolateRealRoots(hard, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  EXPECT_EQ(all.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(all.status().message().find("client went away"), std::string::npos) << all.status().message();
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+}
+
+// A refinement stopped by the deadline leaves a valid, narrower isolating interval.
+TEST(AlgebraicNumberTest, RefinementUnderADeadline) {
+  AlgebraicNumber x(Polynomial({-2, 0, 1}), 1, 2);
+  EXPECT_EQ(x.RefineToWidth(Rational(1, 1000000), Deadline::In(std::chrono::milliseconds(0))).code(),
+            StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(Compare(x, AlgebraicNumber(Polynomial({-2, 0, 1}), 1, 2)), 0);
+  EXPECT_TRUE(x.RefineToWidth(Rational(1, 1000000), Deadline::In(std::chrono::hours(1))).ok());
+  EXPECT_LE(x.upper() - x.lower(), Rational(1, 1000000));
+  EXPECT_LT(x.lower() * x.lower(), 2);
+  EXPECT_GT(x.upper() * x.upper(), 2);
 }
 
 // Roots with small denominators come back rational (exact forms), whichever path found them:

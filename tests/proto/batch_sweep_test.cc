@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -271,6 +272,24 @@ TEST(EncodeSweep, CompactAndPrettyAgree) {
   EXPECT_EQ(compact["points"][0]["value"], "1");
   EXPECT_EQ(compact["points"][0]["error"]["status"], 504);
   EXPECT_EQ(compact["elapsed_ms"], 1.5);
+}
+
+// Batch lines, sweeps and sweep points are decoded (and points encoded) under the request's
+// deadline: one that has passed is DeadlineExceeded.
+TEST(DecodeSweepRequest, DecodingAndEncodingKeepTheDeadline) {
+  const Deadline passed = Deadline::In(std::chrono::milliseconds(0));
+  EXPECT_EQ(DecodeBatchLine(OneLine(kPaper), {}, passed).request.status().code(), StatusCode::kDeadlineExceeded);
+  const std::string body = Sweep(Json::parse(R"({"path": "/controller/pid/kp", "values": [10]})"));
+  EXPECT_EQ(DecodeSweepRequest(body, {}, passed).status().code(), StatusCode::kDeadlineExceeded);
+  StatusOr<SweepRequest> s = DecodeSweepRequest(body);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(DecodeSweepPoint(*s, s->values[0], {}, passed).status().code(), StatusCode::kDeadlineExceeded);
+  StatusOr<GLowerRequest> point = DecodeSweepPoint(*s, s->values[0]);
+  ASSERT_TRUE(point.ok());
+  StatusOr<AnalysisResult> result = Analyze(point->problem, AnalysisOptions{});
+  ASSERT_TRUE(result.ok());
+  EXPECT_EQ(EncodeSweepPoint(s->values[0], *result, passed).status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_TRUE(EncodeSweepPoint(s->values[0], *result).ok());
 }
 
 }  // namespace

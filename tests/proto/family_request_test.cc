@@ -3,6 +3,10 @@
 // with the JSON pointer of the offending field.
 #include "proto/family_request.h"
 
+#include <chrono>
+
+#include "tests/deadline_bounds.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -222,6 +226,23 @@ TEST(FamilyRequestTest, ExpressionsShareOneWorkBudget) {
   EXPECT_NE(shared.message().find("work limit of 60 units shared with earlier expressions (46 spent before this one)"),
             std::string::npos)
       << shared.message();
+}
+
+// Decoding looks at the deadline between coefficients and inside each expansion: six
+// (q0+…+q4+1)^13 (8,568 terms each, most of the default work budget: a third of a second or more)
+// stop within the slack of a 20 ms deadline; a passed one stops before parsing.
+TEST(FamilyRequestTest, DecodingKeepsTheDeadline) {
+  std::string coefficients = "1";
+  for (int k = 0; k < 6; ++k) coefficients += ", \"(q0+q1+q2+q3+q4+1)^13\"";
+  const std::string body = R"({"coefficients": [)" + coefficients +
+                           R"(], "parameters": {"q0": [0, 1], "q1": [0, 1], "q2": [0, 1], "q3": [0, 1], "q4": [0, 1]}})";
+  ASSERT_TRUE(DecodeFamilyRequest(body).ok());
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<FamilyRequest> cut = DecodeFamilyRequest(body, {}, Deadline::In(std::chrono::milliseconds(20)));
+  EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_LT(testing::MillisecondsSince(start), 20.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+  EXPECT_EQ(DecodeFamilyRequest(body, {}, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+            StatusCode::kDeadlineExceeded);
 }
 
 }  // namespace

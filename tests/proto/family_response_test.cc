@@ -23,7 +23,7 @@ Json Answer(const std::string& body) {
   StatusOr<FamilyResult> r = AnalyzeFamily(p->problem, options);
   EXPECT_TRUE(r.ok()) << r.status().message();
   if (!r.ok()) return Json();
-  return Json::parse(EncodeFamilyResult(*r));
+  return Json::parse(EncodeFamilyResult(*r).value());
 }
 
 // s³ + g s² + s + 1 on [0, 5]: (1, 5] by Routh (g > 1).
@@ -187,6 +187,18 @@ TEST(FamilyResponseTest, RobustlyStableHasNullReason) {
   EXPECT_EQ(j["robustly_stable"], true);
   EXPECT_TRUE(j["reason"].is_null());
   EXPECT_TRUE(j["witness"].is_null());
+}
+
+// Encoding refines each end of the stable set to 1e-32 under the request's deadline: one that
+// has passed is DeadlineExceeded (the handler's 504), never a partial body.
+TEST(FamilyResponseTest, EncodingKeepsTheDeadline) {
+  StatusOr<FamilyRequest> p = DecodeFamilyRequest(R"({"coefficients": [1, "g", 1, 1], "free": {"name": "g", "range": [0, 5]}})");
+  ASSERT_TRUE(p.ok());
+  StatusOr<FamilyResult> r = AnalyzeFamily(p->problem, FamilyOptions{});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(EncodeFamilyResult(*r, -1, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+            StatusCode::kDeadlineExceeded);
+  EXPECT_TRUE(EncodeFamilyResult(*r, -1, Deadline::In(std::chrono::hours(1))).ok());
 }
 
 }  // namespace

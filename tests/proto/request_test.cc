@@ -2,6 +2,10 @@
 // ascending core types, with the documented defaults.
 #include "proto/request.h"
 
+#include <atomic>
+#include <chrono>
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "tests/test_files.h"
@@ -216,6 +220,20 @@ TEST(RequestTest, TreeOverload) {
   StatusOr<GLowerRequest> r = DecodeGLowerRequest(*root);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->problem.nominal.denominator, Ascending({Q(20), Q(8), Q(1)}));
+}
+
+// Decoding looks at the request's deadline: one already passed (or a client that went away) is
+// DeadlineExceeded, not a request.
+TEST(RequestTest, DecodingKeepsTheDeadline) {
+  const std::string body = ReadExample("paper-interval.json");
+  StatusOr<GLowerRequest> passed = DecodeGLowerRequest(body, {}, Deadline::In(std::chrono::milliseconds(0)));
+  EXPECT_EQ(passed.status().code(), StatusCode::kDeadlineExceeded);
+  auto flag = std::make_shared<std::atomic<bool>>(true);
+  StatusOr<GLowerRequest> cancelled =
+      DecodeGLowerRequest(body, {}, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), flag));
+  EXPECT_EQ(cancelled.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(cancelled.status().message().find("client went away"), std::string::npos);
+  EXPECT_TRUE(DecodeGLowerRequest(body, {}, Deadline::In(std::chrono::hours(1))).ok());
 }
 
 }  // namespace

@@ -6,8 +6,11 @@
 
 #include "tests/test_files.h"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -55,8 +58,8 @@ class PaperIntervalResponse : public ::testing::Test {
     options.method = request->method;
     StatusOr<AnalysisResult> result = Analyze(request->problem, options);
     ASSERT_TRUE(result.ok()) << result.status().message();
-    text_ = new std::string(EncodeAnalysis(*result));
-    pretty_ = new std::string(EncodeAnalysis(*result, 2));
+    text_ = new std::string(EncodeAnalysis(*result).value());
+    pretty_ = new std::string(EncodeAnalysis(*result, 2).value());
     doc_ = new json(json::parse(*text_));
   }
   static void TearDownTestSuite() {
@@ -204,8 +207,8 @@ json NumericDoc() {
   EXPECT_TRUE(result.ok()) << result.status().message();
   PlotOptions plot_options;
   plot_options.point_budget = 20;
-  const PlotData plots = MakePlots(*result, plot_options);
-  return json::parse(EncodeAnalysis(*result, -1, &plots));
+  const PlotData plots = MakePlots(*result, plot_options).value();
+  return json::parse(EncodeAnalysis(*result, -1, &plots).value());
 }
 
 TEST(NumericResponseTest, NumericGLowerSaysItIsNumeric) {
@@ -320,6 +323,28 @@ TEST(ProblemTest, HttpStatusForTable) {
 TEST(ProblemTest, ContentTypes) {
   EXPECT_STREQ(kProblemContentType, "application/problem+json");
   EXPECT_STREQ(kJsonContentType, "application/json");
+}
+
+// Encoding refines every endpoint to 1e-32 under the request's deadline (the plots too): one
+// that has passed, or a client that went away, is DeadlineExceeded — the handler's 504 — and no
+// partial body.
+TEST(EncodeAnalysisTest, EncodingKeepsTheDeadline) {
+  StatusOr<GLowerRequest> request = DecodeGLowerRequest(ReadExample("paper-interval.json"));
+  ASSERT_TRUE(request.ok());
+  StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptions{});
+  ASSERT_TRUE(result.ok());
+  StatusOr<std::string> passed = EncodeAnalysis(*result, -1, nullptr, Deadline::In(std::chrono::milliseconds(0)));
+  EXPECT_EQ(passed.status().code(), StatusCode::kDeadlineExceeded);
+  auto flag = std::make_shared<std::atomic<bool>>(true);
+  StatusOr<std::string> cancelled =
+      EncodeAnalysis(*result, -1, nullptr, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), flag));
+  EXPECT_EQ(cancelled.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(cancelled.status().message().find("client went away"), std::string::npos);
+  EXPECT_EQ(MakePlots(*result, PlotOptions{}, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+            StatusCode::kDeadlineExceeded);
+  StatusOr<std::string> in_time = EncodeAnalysis(*result, -1, nullptr, Deadline::In(std::chrono::hours(1)));
+  ASSERT_TRUE(in_time.ok());
+  EXPECT_EQ(*in_time, EncodeAnalysis(*result).value());
 }
 
 }  // namespace

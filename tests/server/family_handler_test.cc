@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <memory>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "polynomial/rational.h"
 #include "proto/response.h"
+#include "tests/deadline_bounds.h"
 
 namespace dob {
 namespace {
@@ -138,6 +143,60 @@ TEST(HandleFamilyTest, WorstCaseSearchKeepsTheDeadline) {
   ServiceConfig quick;
   quick.time_limit = std::chrono::milliseconds(1);
   ExpectProblem(body, 504, "", quick);
+}
+
+// The family of the issue (/tmp/fam3.json there): degree 30, the coefficient of s^k
+// C(30,k)·(g+1)^(30−k) + g²·(k mod 3), q_k ∈ [−1/10, 1/10] added to the 12 lowest coefficients,
+// g free over [−5, ∞). Its Hurwitz determinants in g are thousands of 29×29 minors of
+// thousand-digit numbers, then a root isolation of degree 450: seconds each, and nothing but the
+// deadline stops them.
+std::string IssueFamily() {
+  Json coefficients = Json::array();
+  Json params = Json::object();
+  for (int k = 30; k >= 0; --k) {
+    Integer c;
+    mpz_bin_uiui(c.get_mpz_t(), 30, static_cast<unsigned long>(k));
+    std::string text = c.get_str() + "*(g+1)^" + std::to_string(30 - k) + " + g^2*" + std::to_string(k % 3);
+    if (k < 12) {
+      text += " + q" + std::to_string(k);
+      params["q" + std::to_string(k)] = {"-1/10", "1/10"};
+    }
+    coefficients.push_back(text);
+  }
+  return Json{{"coefficients", coefficients}, {"parameters", params}, {"free", {{"name", "g"}, {"range", {-5, nullptr}}}}}
+      .dump();
+}
+
+// It answered 504 only after 5.9 s with a 2 s deadline (25 s for a similar body in the issue):
+// now within the slack of a 300 ms one.
+TEST(HandleFamilyTest, DeadlineHoldsOnTheIssuesFamily) {
+  const std::string body = IssueFamily();
+  const auto start = std::chrono::steady_clock::now();
+  const HttpReply reply = HandleFamily(body, ServiceConfig{}, Deadline::In(std::chrono::milliseconds(300)));
+  const double ms = testing::MillisecondsSince(start);
+  EXPECT_EQ(reply.status, 504) << reply.body.substr(0, 300);
+  EXPECT_EQ(reply.content_type, kProblemContentType);
+  EXPECT_GE(ms, 300.0);
+  EXPECT_LT(ms, 300.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+}
+
+// A client that goes away (the transport raises the flag) stops the same analysis within the
+// slack too, and the problem says why.
+TEST(HandleFamilyTest, CancellationStopsTheIssuesFamily) {
+  const std::string body = IssueFamily();
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  const Deadline deadline = Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    cancelled->store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const HttpReply reply = HandleFamily(body, ServiceConfig{}, deadline);
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  EXPECT_EQ(reply.status, 504);
+  EXPECT_NE(reply.body.find("client went away"), std::string::npos) << reply.body.substr(0, 300);
+  EXPECT_LT(ms, 200.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 }  // namespace

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/deadline_bounds.h"
 #include "tests/test_files.h"
+
+#include <atomic>
+#include <chrono>
+#include <memory>
 
 #include <cmath>
 #include <cstdlib>
@@ -113,6 +118,45 @@ TEST(HandleGLowerBadInput, DuplicateKey) {
   body.insert(body.rfind('}'), R"(, "method": "kharitonov")");
   ExpectProblem(Case("duplicate method", body, 400, "/method", "duplicate"));
 }
+// The paper's request with `count` unknown top-level fields "x0", "x1", … and then `extra`.
+std::string PaperWithManyKeys(int count, const std::string& extra) {
+  std::string body = testing::kPaperRequest;
+  std::string keys;
+  for (int i = 0; i < count; ++i) keys += ",\"x" + std::to_string(i) + "\":0";
+  body.insert(body.rfind('}'), keys + extra);
+  return body;
+}
+
+// An 80,000-key body (under 1 MiB) is refused 400 within 100 ms (the issue's bound, 10× under
+// the sanitizers; the quadratic duplicate check took 13 s): at the first unknown field, or at
+// the duplicate when a key repeats at the end.
+TEST(HandleGLowerBadInput, EightyThousandKeysAreRefusedFast) {
+  for (const std::string& extra : {std::string(), std::string(",\"x41234\":1")}) {
+    const std::string body = PaperWithManyKeys(80000, extra);
+    ASSERT_LT(body.size(), ServiceConfig{}.decode.json.max_bytes);
+    const auto start = std::chrono::steady_clock::now();
+    const HttpReply reply = HandleGLower(body, ServiceConfig{});
+    const double ms = testing::MillisecondsSince(start);
+    EXPECT_EQ(reply.status, 400) << reply.body.substr(0, 300);
+    const Json problem = Json::parse(reply.body, nullptr, false);
+    EXPECT_EQ(problem.value("pointer", ""), extra.empty() ? "/x0" : "/x41234") << reply.body.substr(0, 300);
+    EXPECT_LT(ms, 100.0 * testing::kSlowdown);
+  }
+}
+
+// A request whose deadline has passed, or whose client went away, is 504 before any work:
+// decoding looks at the deadline too.
+TEST(HandleGLowerDeadline, PassedOrCancelledDeadlineIs504) {
+  const std::string body = ReadExample("paper-interval.json");
+  HttpReply passed = HandleGLower(body, ServiceConfig{}, Deadline::In(std::chrono::milliseconds(0)));
+  EXPECT_EQ(passed.status, 504);
+  EXPECT_NE(passed.body.find("decoding"), std::string::npos) << passed.body;
+  auto flag = std::make_shared<std::atomic<bool>>(true);
+  HttpReply cancelled = HandleGLower(body, ServiceConfig{}, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), flag));
+  EXPECT_EQ(cancelled.status, 504);
+  EXPECT_NE(cancelled.body.find("client went away"), std::string::npos) << cancelled.body;
+}
+
 // Invalid UTF-8 in a key is 400 and the problem is still valid JSON.
 TEST(HandleGLowerBadInput, InvalidUtf8) {
   ExpectProblem(Case("invalid UTF-8", "{\"\xff\xfe\": 1}", 400, "", "byte"));

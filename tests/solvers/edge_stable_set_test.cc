@@ -3,7 +3,11 @@
 // sampled edge members at bandwidths just below and above each bound, and hand-made families.
 #include "solvers/edge_stable_set.h"
 
+#include <atomic>
+#include <chrono>
+#include <memory>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +17,8 @@
 #include "solvers/analyze.h"
 #include "solvers/kharitonov_stable_set.h"
 #include "tests/core/test_problems.h"
+#include "tests/deadline_bounds.h"
+#include "tests/solvers/family_builder.h"
 #include "tests/solvers/test_support.h"
 #include "tests/solvers/reference.h"
 
@@ -297,6 +303,39 @@ TEST(EdgeStableSetTest, DegreeZeroFamilyThroughZero) {
   StatusOr<EdgeStableSetResult> e = EdgeStableSet(f, Loop::kInner, Deadline::Never());
   ASSERT_TRUE(e.ok());
   EXPECT_TRUE(e->set.empty());
+}
+
+// One parameter, so two vertices and a single edge, but of degree 12 with coefficients of degree
+// 4 in g0: the edge's Δ_11 has κ-degree 10 and degree 44 in g0, and its elimination is seconds
+// of work between two looks at the deadline in the old edge loop. A client that leaves after
+// 100 ms now stops it within the slack (and a passed deadline at once).
+TEST(EdgeStableSetTest, CancellationStopsTheWorkInsideAnEdge) {
+  std::vector<std::string> descending;
+  for (int k = 12; k >= 0; --k) {
+    Integer c;
+    mpz_bin_uiui(c.get_mpz_t(), 12, static_cast<unsigned long>(k));
+    std::string t = c.get_str() + "*(g0+1)^" + std::to_string(std::min(12 - k, 4));
+    if (k == 1 || k == 10) t += " + q";
+    descending.push_back(t);
+  }
+  const PolynomialFamily f = testing::FamilyFrom(descending, {"q"}, {{Rational(-1, 10), Rational(1, 10)}});
+  ASSERT_EQ(ClassifyStructure(f), FamilyStructure::kAffine);
+  EXPECT_EQ(EdgeStableSet(f, Loop::kInner, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+            StatusCode::kDeadlineExceeded);
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    cancelled->store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<EdgeStableSetResult> r =
+      EdgeStableSet(f, Loop::kInner, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(r.status().message().find("client went away"), std::string::npos) << r.status().message();
+  EXPECT_LT(ms, 100.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 }  // namespace

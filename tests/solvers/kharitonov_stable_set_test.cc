@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
 
 #include "polynomial/hurwitz.h"
 #include "polynomial/real_roots.h"
+#include "tests/deadline_bounds.h"
 
 namespace dob {
 namespace {
@@ -107,6 +109,28 @@ TEST(KharitonovStableSetTest, AgreesWithVertexEnumerationOnRandomFamilies) {
   }
   EXPECT_GT(compared, 4000);
   EXPECT_GT(stable_seen, 200);  // the property is exercised on both verdicts
+}
+
+// The family without its free range: c_k = C(30,k)·(g+1)^(30−k) + g²·(k mod 3), q_k on the
+// 12 lowest coefficients. Its four Δ_29 are seconds each, looked at between nodes and pivot steps:
+// a 100 ms deadline holds within the slack (the old check came after all four).
+TEST(KharitonovStableSetTest, DeadlineHoldsInsideTheHurwitzDeterminants) {
+  std::vector<Polynomial> c, m;
+  std::vector<std::pair<Rational, Rational>> boxes;
+  for (int k = 0; k <= 30; ++k) {
+    Integer b;
+    mpz_bin_uiui(b.get_mpz_t(), 30, static_cast<unsigned long>(k));
+    c.push_back(Power(Polynomial({1, 1}), 30 - k) * Rational(b) + Polynomial({0, 0, k % 3}));
+    m.push_back(k < 12 ? Polynomial::Constant(1) : Polynomial());
+    boxes.emplace_back(Rational(-1, 10), Rational(1, 10));
+  }
+  const PolynomialFamily f = IntervalFamily(c, m, boxes);
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<KharitonovStableSetResult> r = KharitonovStableSet(f, Loop::kInner, Deadline::In(std::chrono::milliseconds(100)));
+  const double ms = testing::MillisecondsSince(start);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_LT(ms, 100.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 }  // namespace

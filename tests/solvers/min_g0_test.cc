@@ -47,5 +47,19 @@ TEST(MinimumStableG0Test, NothingToCrossCheck) {
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
 }
 
+// The cross-check's runs keep the request's deadline: one already passed is DeadlineExceeded
+// (waiting for NLopt's lock), never a result.
+TEST(MinimumStableG0Test, PassedDeadlineIsAStatus) {
+  const DobLoops loops = BuildLoopFamilies(testing::PaperProblem());
+  StatusOr<PreparedMargin> prepared = PrepareMargin(loops.inner.reduced);
+  ASSERT_TRUE(prepared.ok());
+  const NumericBound bound = NumericGLower(*prepared);
+  MinG0Options options;
+  options.deadline = Deadline::In(std::chrono::milliseconds(0));
+  StatusOr<std::vector<MinG0Result>> r = MinimumStableG0(*prepared, bound, NumericBoundOptions{}, options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+}
+
 }  // namespace
 }  // namespace dob

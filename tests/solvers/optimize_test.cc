@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/deadline_bounds.h"
+
 namespace dob {
 namespace {
 
@@ -205,9 +207,6 @@ TEST_P(OptimizeTest, InvalidProblemsAreRejected) {
   OptimizerOptions o;
   o.max_evaluations = 0;
   EXPECT_EQ(code(SqrtTwo(), o), StatusCode::kInvalidArgument);
-  o = {};
-  o.deadline_ms = -1;
-  EXPECT_EQ(code(SqrtTwo(), o), StatusCode::kInvalidArgument);
 }
 
 TEST_P(OptimizeTest, EvaluationBudgetIsHonoured) {
@@ -234,7 +233,7 @@ TEST_P(OptimizeTest, DeadlineStopsASlowObjective) {
   };
   OptimizerOptions o;
   o.max_evaluations = 100000;
-  o.deadline_ms = 100;
+  o.deadline = Deadline::In(std::chrono::milliseconds(100));
   const auto t0 = std::chrono::steady_clock::now();
   const OptimumResult r = Solve(GetParam().minimize, p, o);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -259,11 +258,73 @@ TEST_P(OptimizeTest, DeadlineSpentWaitingForTheLockIsAStatus) {
   std::thread holder([&] { GetParam().minimize(slow, slow_options); });
   while (!started) std::this_thread::yield();
   OptimizerOptions o;
-  o.deadline_ms = 50;
+  o.deadline = Deadline::In(std::chrono::milliseconds(50));
+  const auto start = std::chrono::steady_clock::now();
   StatusOr<OptimumResult> r = GetParam().minimize(SqrtTwo(), o);
+  const double ms = testing::MillisecondsSince(start);
   holder.join();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(r.status().message().find("lock"), std::string::npos) << r.status().message();
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+}
+
+// A run holds the library's lock for about a second; a second call whose client leaves after
+// 50 ms stops waiting within a slice (20 ms) of that — long before the lock is free — and says
+// why. (A wait until the deadline's time point alone would sit out the whole second, then run.)
+TEST_P(OptimizeTest, CancellationEndsTheWaitForTheLock) {
+  BoxProblem slow = SqrtTwo();
+  std::atomic<bool> started{false};
+  slow.objective = [&](const std::vector<double>& x) {
+    started = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    return x[0];
+  };
+  OptimizerOptions slow_options;
+  slow_options.max_evaluations = 30;  // NLopt all 30, Ipopt about 25 before it converges
+  std::thread holder([&] { GetParam().minimize(slow, slow_options); });
+  while (!started) std::this_thread::yield();
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  OptimizerOptions o;
+  o.deadline = Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancelled->store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<OptimumResult> r = GetParam().minimize(SqrtTwo(), o);
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  holder.join();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(r.status().message().find("client went away"), std::string::npos) << r.status().message();
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
+}
+
+// A cancellation during the run stops it at the next evaluation: a result (not converged), like
+// a deadline passing there.
+TEST_P(OptimizeTest, CancellationStopsARun) {
+  BoxProblem p = SqrtTwo();
+  p.objective = [](const std::vector<double>& x) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return x[0];
+  };
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  OptimizerOptions o;
+  o.max_evaluations = 100000;
+  o.deadline = Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancelled->store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const OptimumResult r = Solve(GetParam().minimize, p, o);
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("cancelled"), std::string::npos) << r.message;
+  EXPECT_LT(ms, 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimize, OptimizeTest,

@@ -33,7 +33,7 @@ PlotData PaperPlots(const std::vector<double>& at_g0, int budget = 160) {
   o.point_budget = budget;
   o.at_g0 = at_g0;
   EXPECT_TRUE(o.Validate().ok());
-  return MakePlots(r, o);
+  return MakePlots(r, o).value();
 }
 
 TEST(PlotsTest, CurvesWithinTheBudgetAndSorted) {

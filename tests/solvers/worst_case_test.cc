@@ -4,7 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <thread>
+
 #include "polynomial/expression.h"
+#include "tests/deadline_bounds.h"
 #include "tests/solvers/family_builder.h"
 
 namespace dob {
@@ -92,7 +98,7 @@ TEST(WorstCaseTest, DeadlineStopsTheVertexStage) {
   EXPECT_FALSE(full->witness.has_value());
   EXPECT_GT(full->evaluations, 1024);
   WorstCaseOptions o;
-  o.deadline_ms = 1;
+  o.deadline = Deadline::In(std::chrono::milliseconds(1));
   StatusOr<WorstCaseResult> cut = SearchDestabilisingMember(f, 0, o);
   ASSERT_FALSE(cut.ok());
   EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded) << cut.status().message();
@@ -102,12 +108,32 @@ TEST(WorstCaseTest, DeadlineStopsTheVertexStage) {
 TEST(WorstCaseTest, DeadlineStopsTheOptimiser) {
   const PolynomialFamily f = StableCubicIn(12);
   WorstCaseOptions o;
-  o.deadline_ms = 1;
+  o.deadline = Deadline::In(std::chrono::milliseconds(1));
   StatusOr<WorstCaseResult> cut = SearchDestabilisingMember(f, 0, o);
   ASSERT_FALSE(cut.ok());
   EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded) << cut.status().message();
-  o.deadline_ms = -1;
-  EXPECT_EQ(SearchDestabilisingMember(f, 0, o).status().code(), StatusCode::kInvalidArgument);
+}
+
+// A client that leaves stops the search wherever it is — here in NLopt, with a budget of a
+// million evaluations (minutes) — within the slack, and the Status says why.
+TEST(WorstCaseTest, CancellationStopsTheSearch) {
+  const PolynomialFamily f = StableCubicIn(12);
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  WorstCaseOptions o;
+  o.max_evaluations = 1000000;
+  o.deadline = Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled);
+  std::thread client([cancelled] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    cancelled->store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  StatusOr<WorstCaseResult> cut = SearchDestabilisingMember(f, 0, o);
+  const double ms = testing::MillisecondsSince(start);
+  client.join();
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(cut.status().message().find("client went away"), std::string::npos) << cut.status().message();
+  EXPECT_LT(ms, 100.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 }
 
 }  // namespace
