@@ -15,3 +15,8 @@ target_compile_definitions(analyze_benchmark PRIVATE DOB_SOURCE_DIR="${PROJECT_S
 add_test(NAME analyze_benchmark_smoke COMMAND analyze_benchmark --benchmark_min_time=0.01
          --benchmark_filter=^BM_\(AnalyzePaper|HandlePaper|HandleCorpus|Decode|Encode|Numeric|Plots|Margins|CrossCheck|EdgeScaling/[23]$\))
 set_tests_properties(analyze_benchmark_smoke PROPERTIES TIMEOUT 300)
+
+# deadline_slack: how late the worst limit-sized requests answer 504 after deadlines of
+# 100/500/2000 ms (README "Limits"); a measurement, run by hand: build/deadline_slack.
+add_executable(deadline_slack deadline_slack.cc)
+target_link_libraries(deadline_slack PRIVATE dob::server ${DOB_FAST_MALLOC})
