@@ -192,6 +192,8 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
       }
       case JsonNode::Kind::kString: {
         StatusOr<MultiPolynomial> p = ParseExpression(c.text, names, expression, &work, deadline);
+        // A passed deadline is no fault of the field it happened in: no pointer.
+        if (!p.ok() && p.status().code() == StatusCode::kDeadlineExceeded) return p.status();
         if (!p.ok()) return Status(p.status().code(), p.status().message(), pointer);
         descending.push_back(Embed(*p, problem.free.has_value(), num_variables));
         break;

@@ -240,6 +240,7 @@ TEST(FamilyRequestTest, DecodingKeepsTheDeadline) {
   const auto start = std::chrono::steady_clock::now();
   StatusOr<FamilyRequest> cut = DecodeFamilyRequest(body, {}, Deadline::In(std::chrono::milliseconds(20)));
   EXPECT_EQ(cut.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(cut.status().field(), "");  // a deadline is no fault of the coefficient it fell in
   EXPECT_LT(testing::MillisecondsSince(start), 20.0 + static_cast<double>(testing::kDeadlineSlack.count()));
   EXPECT_EQ(DecodeFamilyRequest(body, {}, Deadline::In(std::chrono::milliseconds(0))).status().code(),
             StatusCode::kDeadlineExceeded);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <malloc.h>
 
 #include <atomic>
 #include <chrono>
@@ -54,6 +55,14 @@ int ThreadCount() {
     closedir(d);
   }
   return n;
+}
+
+// What the allocator holds from the system (arenas and mmapped blocks), in KiB: what the server's
+// release of large bodies controls. The kernel's resident count also follows its own choices
+// (transparent huge pages back a touched arena page with 2 MiB), so it is not asserted on here.
+long HeldFromSystemKiB() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<long>((m.arena + m.hblkhd) / 1024);
 }
 
 long ResidentKiB() {
@@ -236,13 +245,13 @@ TEST(HeaderLimits, FieldCountAndBytes) {
 }
 
 // A large body's memory goes back to the system once its request is done: after three 24 MiB
-// batches (blank lines: nothing to analyse) the resident set is about where it started.
+// batches (blank lines: nothing to analyse) the allocator holds about what it held before.
 TEST(HeaderLimits, LargeBodiesAreReleasedAfterUse) {
   HttpServerOptions options = Options();
   options.service.batch.max_bytes = 32u << 20;
   testing::ServingServer server(options);
   EXPECT_TRUE(IsPaperAnswer(Exchange(server.port(), PostPaper())));
-  const long before = ResidentKiB();
+  const long before = HeldFromSystemKiB();
   for (int i = 0; i < 3; ++i) {
     RawConnection c(server.port());
     const std::size_t size = 24u << 20;
@@ -252,7 +261,7 @@ TEST(HeaderLimits, LargeBodiesAreReleasedAfterUse) {
     ASSERT_EQ(StatusOf(c.ReadToEnd()), 200);
   }
   ASSERT_TRUE(WaitFor([&] { return server.server().Stats().body_bytes_reserved == 0; }));
-  EXPECT_LT(ResidentKiB() - before, 12 * 1024) << "RSS grew by more than 12 MiB after 72 MiB of bodies";
+  EXPECT_LT(HeldFromSystemKiB() - before, 12 * 1024) << "the allocator kept more than 12 MiB of 72 MiB of bodies";
 }
 
 // --- keep-alive and pipelining ---
