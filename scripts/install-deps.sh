@@ -5,7 +5,8 @@
 #   --serve      only what building and serving need (scripts/serve.sh: a Release build without
 #                tests, -DDOB_BUILD_TESTS=OFF -DDOB_BUILD_BENCHMARKS=OFF)
 #   (default)    that and everything the tests use (scripts/test.sh)
-#   --with-load  also wrk, for the HTTP load test (tests/load)
+#   --with-load  also what tests/load uses: wrk (load), linux-perf (profile_server.sh), python3
+#                (background.py, perf_buckets.py) and git (run_ab.sh's worktree of the base build)
 set -euo pipefail
 serve_only=0
 load=0
@@ -33,7 +34,7 @@ tests=(libgtest-dev libbenchmark-dev libcpp-httplib-dev chromium fonts-dejavu-co
 
 packages=("${serve[@]}")
 if (( serve_only == 0 )); then packages+=("${tests[@]}"); fi
-if (( load == 1 )); then packages+=(wrk); fi
+if (( load == 1 )); then packages+=(wrk linux-perf python3 git); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
