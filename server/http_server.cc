@@ -16,9 +16,9 @@
 #include <boost/beast/http/chunk_encode.hpp>
 #include <boost/beast/http/empty_body.hpp>
 #include <boost/beast/http/message.hpp>
-#include <boost/beast/http/string_body.hpp>
 #include <boost/beast/http/write.hpp>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -26,6 +26,8 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <thread>
 #include <unordered_set>
 #include <vector>
@@ -621,7 +623,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
     b.head.result(http::status::ok);
     b.head.set(http::field::content_type, kNdjsonContentType);
     b.head.set("X-Accel-Buffering", "no");  // a proxy (nginx) passes the lines on as they come
-    AddCommonHeaders(b.head);
+    AddCommonHeaders([&b](std::string_view name, std::string_view value) {
+      b.head.set(beast::string_view(name.data(), name.size()), beast::string_view(value.data(), value.size()));
+    });
     b.head.chunked(true);
     b.head.keep_alive(!ShouldClose(false));
     b.serializer.emplace(b.head);
@@ -699,17 +703,18 @@ class Connection : public std::enable_shared_from_this<Connection> {
            requests_served_ + 1 >= ops().keep_alive_requests;
   }
 
-  template <class Message>
-  void AddCommonHeaders(Message& m) const {
-    m.set("X-Request-Id", request_id_.empty() ? std::string("-") : request_id_);
-    m.set("X-Content-Type-Options", "nosniff");
+  // The transport's own fields of every answer, each given to set(name, value).
+  template <class SetField>
+  void AddCommonHeaders(SetField&& set) const {
+    set("X-Request-Id", request_id_.empty() ? std::string_view("-") : std::string_view(request_id_));
+    set("X-Content-Type-Options", "nosniff");
     if (!ops().cors_origins.empty()) {
       const std::string allow = CorsAllowOrigin(ops(), head_.origin);
       if (!allow.empty()) {
-        m.set(http::field::access_control_allow_origin, allow);
-        m.set(http::field::access_control_expose_headers, kCorsExposeHeaders);
+        set("Access-Control-Allow-Origin", allow);
+        set("Access-Control-Expose-Headers", kCorsExposeHeaders);
       }
-      if (allow != "*") m.set(http::field::vary, "Origin");
+      if (allow != "*") set("Vary", "Origin");
     }
   }
 
@@ -727,28 +732,39 @@ class Connection : public std::enable_shared_from_this<Connection> {
     }
     close = ShouldClose(close);
     EnterState(ConnectionState::kWriting);
-    res_.emplace();
-    http::response<http::string_body>& res = *res_;
-    res.version(head_.version == 10 ? 10 : 11);
-    res.result(static_cast<unsigned>(reply.status));
-    if (!reply.content_type.empty()) res.set(http::field::content_type, reply.content_type);
-    for (auto& [name, value] : reply.headers) res.set(name, value);
-    AddCommonHeaders(res);
-    res.body() = std::move(reply.body);
-    res.keep_alive(!close);
+    // The head is written into a string the connection keeps (no allocation once it has grown),
+    // and leaves with the body in one gathered write: a Beast message and serializer cost about
+    // 2 us of CPU a request more for these short heads (perf, docs/performance.md).
+    std::string& h = out_head_;
+    h.clear();
+    h.append(head_.version == 10 ? "HTTP/1.0 " : "HTTP/1.1 ").append(std::to_string(reply.status)).push_back(' ');
+    const beast::string_view reason = http::obsolete_reason(static_cast<http::status>(reply.status));
+    h.append(reason.data(), reason.size()).append("\r\n");
+    const auto field = [&h](std::string_view name, std::string_view value) {
+      h.append(name).append(": ").append(value).append("\r\n");
+    };
+    if (!reply.content_type.empty()) field("Content-Type", reply.content_type);
+    for (const auto& [name, value] : reply.headers) field(name, value);
+    AddCommonHeaders(field);
+    out_body_ = std::move(reply.body);
     if (reply.status == 204 || reply.status == 304) {
-      res.body().clear();
+      out_body_.clear();  // no body and no length (RFC 9110 §8.6)
     } else {
-      res.prepare_payload();
+      field("Content-Length", std::to_string(out_body_.size()));
     }
-    if (head_only_) res.body().clear();  // HEAD: the length of the GET answer, no body
+    // HTTP/1.1 keeps the connection unless told; HTTP/1.0 closes it unless told.
+    if (close && head_.version != 10) field("Connection", "close");
+    if (!close && head_.version == 10) field("Connection", "keep-alive");
+    h.append("\r\n");
+    if (head_only_) out_body_.clear();  // HEAD: the length of the GET answer, no body
     status_ = reply.status;
-    bytes_out_ = res.body().size();
+    bytes_out_ = out_body_.size();
     ArmTimer(Clock::now() + Ms(ops().write_timeout_ms), Phase::kWrite);
-    http::async_write(socket_, res, [self = shared_from_this(), close](const error_code& ec, std::size_t) {
+    const std::array<net::const_buffer, 2> buffers{net::buffer(out_head_), net::buffer(out_body_)};
+    net::async_write(socket_, buffers, [self = shared_from_this(), close](const error_code& ec, std::size_t) {
       self->CancelTimer();
       self->FinishRequest(self->status_, self->bytes_out_);
-      self->res_.reset();
+      ReleaseLargeBody(self->out_body_);
       if (ec) return self->Abort();
       if (close) return self->LingeringClose();
       self->NextRequest();
@@ -864,7 +880,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Deadline deadline_ = Deadline::Never();
   std::shared_ptr<std::atomic<bool>> cancelled_;
   int status_ = 0;
-  std::optional<http::response<http::string_body>> res_;
+  std::string out_head_;  // the answer being written: its head, kept for the next one
+  std::string out_body_;
   std::unique_ptr<FanOut> fan_;
   std::unique_ptr<BatchRun> batch_;
   std::unique_ptr<SweepRun> sweep_;

@@ -18,13 +18,19 @@
 # HTTP-layer bucket inclusive, the kernel bucket by the user-space function that entered it, and
 # (--main-tid) the main thread's figures apart from the other threads'. On a paravirtualised VM
 # most kernel samples land on the interrupt-enable function (pvm_irq_enable: the timer's
-# interrupt waits for it), so the kernel's callers say more than its symbols. Python 3 standard
-# library only.
+# interrupt waits for it), so the kernel's callers say more than its symbols. For the same reason
+# a timer interrupt that comes while a system call runs is often taken only on the way back to
+# user space, and the sample lands on the instruction right after the `syscall` in libc's wrapper
+# (__libc_recv, pthread_cond_signal's futex, ...): such a sample is the kernel's, and is counted
+# there (the script reads the two bytes before the sample's address in the library's file: 0f 05
+# is `syscall`), with the HTTP layer's figure before that correction printed too. Python 3
+# standard library only.
 #
 # Usage: perf script ... | perf_buckets.py --requests N [--top 15] [--cpu-us-per-request X] [--main-tid T]
 import argparse
 import collections
 import re
+import struct
 import sys
 
 ROOTS = ("_start", "__libc_start_main", "__libc_start_main_impl", "__libc_start_call_main", "start_thread",
@@ -69,6 +75,47 @@ def samples(stream):
         yield header, frames
 
 
+class SyscallReturns:
+    """Whether a user-space address (as perf script prints it for a shared object or PIE: the ELF
+    virtual address) directly follows a `syscall` instruction (0f 05) in its file."""
+
+    def __init__(self):
+        self.files = {}  # path → (bytes, [(vaddr, offset, filesz)]) or None
+
+    def _load(self, path):
+        if path not in self.files:
+            try:
+                with open(path, "rb") as f:
+                    data = f.read()
+                if data[:4] != b"\x7fELF" or data[4] != 2:  # ELF64 only
+                    raise ValueError
+                phoff, = struct.unpack_from("<Q", data, 0x20)
+                phentsize, phnum = struct.unpack_from("<HH", data, 0x36)
+                loads = []
+                for i in range(phnum):
+                    p_type, _, p_offset, p_vaddr, _, p_filesz = struct.unpack_from("<IIQQQQ", data, phoff + i * phentsize)
+                    if p_type == 1:  # PT_LOAD
+                        loads.append((p_vaddr, p_offset, p_filesz))
+                self.files[path] = (data, loads)
+            except (OSError, ValueError, struct.error):
+                self.files[path] = None
+        return self.files[path]
+
+    def after_syscall(self, ip, dso):
+        if not dso.startswith("/"):
+            return False
+        loaded = self._load(dso)
+        if loaded is None:
+            return False
+        data, loads = loaded
+        address = int(ip, 16)
+        for vaddr, offset, size in loads:
+            if vaddr + 2 <= address < vaddr + size:
+                at = offset + address - vaddr
+                return data[at - 2:at] == b"\x0f\x05"
+        return False
+
+
 def root_of(frames):
     return frames[-1][1].split("+")[0] if frames else ""
 
@@ -94,6 +141,8 @@ def main():
     kernel_entry = collections.Counter()    # the first user frame under a kernel top (the syscall's caller)
     by_comm = collections.Counter()
     roots = collections.Counter()
+    syscall_returns = SyscallReturns()
+    at_syscall_return = 0                   # ns: user-space samples right after a `syscall`, counted as kernel
     n = complete = empty = 0
     for (comm, tid, period), frames in samples(sys.stdin):
         n += 1
@@ -112,8 +161,10 @@ def main():
         complete += is_complete
         if any(HANDLER in sym for _, sym, _ in frames):
             bucket = "handler"
-        elif is_kernel(frames[0]):
+        elif is_kernel(frames[0]) or syscall_returns.after_syscall(frames[0][0], frames[0][2]):
             bucket = "kernel"
+            if not is_kernel(frames[0]):
+                at_syscall_return += period
             user = next((f for f in frames if not is_kernel(f)), None)
             kernel_entry[short(user[1], 70) + "  (" + user[2].rsplit("/", 1)[-1] + ")" if user else "(no user frame)"] += period
         else:
@@ -164,6 +215,11 @@ def main():
         print(f"(of the HTTP layer's {us(total['HTTP layer']):.1f} us, {us(numeric_incomplete):.1f} are incomplete stacks topped by "
               f"GMP or MPFR, which the HTTP layer never calls — almost surely the handler's: without them "
               f"{us(total['HTTP layer'] - numeric_incomplete):.1f} us)")
+    if at_syscall_return:
+        print(f"(the kernel's {us(total['kernel']):.1f} us include {us(at_syscall_return):.1f} us of samples on the instruction "
+              f"after a `syscall` in user space — a system call's time, taken at its return; counted as user space, the "
+              f"HTTP layer would be {us(total['HTTP layer'] + at_syscall_return):.1f} us, "
+              f"{us(total['HTTP layer'] + at_syscall_return - numeric_incomplete):.1f} without the GMP-topped stacks)")
     for bucket in ("HTTP layer", "kernel"):
         print()
         print(f"top {args.top} symbols of the {bucket} bucket (self time: us per request, share of the bucket, "
