@@ -18,6 +18,7 @@
 #include <boost/beast/http/message.hpp>
 #include <boost/beast/http/write.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -98,7 +99,9 @@ struct Shared {
   explicit Shared(HttpServerOptions o) : options(std::move(o)) {}
   HttpServerOptions options;
   DoorConfig door;
-  net::io_context ioc;
+  // One I/O thread (the default): Asio may then queue the completions that thread posts itself
+  // without its lock, and wakes no other thread for them. Workers' posts still lock.
+  net::io_context ioc{options.operations.io_threads == 1 ? 1 : std::max(2, options.operations.io_threads)};
   tcp::acceptor acceptor{ioc};
   std::unique_ptr<net::thread_pool> workers;
   std::string bound_host;
