@@ -171,8 +171,13 @@ for attempt in 1 2 3; do
   wait "$nginx_pid" 2>/dev/null
   nginx_pid=""
   grep -q 'Address already in use' "$tmp/error.log" "$tmp/nginx.out" 2>/dev/null || break
+  # A port taken between free_port and nginx's bind (another test): try other ports. The failed
+  # attempt's [emerg] lines are set aside, so that the final check of the error log reads only
+  # the nginx that serves the test.
+  mv "$tmp/error.log" "$tmp/error-attempt$attempt.log" 2>/dev/null || true
+  mv "$tmp/nginx.out" "$tmp/nginx-attempt$attempt.out" 2>/dev/null || true
 done
-[ -n "$nginx_started" ] || die "nginx did not start:"$'\n'"$(cat "$tmp/error.log" "$tmp/nginx.out" 2>/dev/null)"
+[ -n "$nginx_started" ] || die "nginx did not start:"$'\n'"$(cat "$tmp"/error*.log "$tmp"/nginx*.out 2>/dev/null)"
 
 https=https://$name:$tls_port
 direct=http://127.0.0.1:$dob_port  # dob-server itself (Host: 127.0.0.1, allowed)
