@@ -52,7 +52,8 @@ LoopFamily Finish(Loop loop, const Polynomial& known, MultiPolynomial p, const s
   LoopFamily f;
   f.loop = loop;
   f.common_factor = known * split.factor;
-  f.common_factor_hurwitz = IsHurwitz(split.factor);
+  // The whole shared factor: `known` (e.g. Nn when N = Nn) can hold a right-half-plane root too.
+  f.common_factor_hurwitz = IsHurwitz(f.common_factor);
   f.reduced = std::move(split.rest);
   return f;
 }

@@ -91,11 +91,11 @@ MultiPolynomial Embed(const MultiPolynomial& p, bool has_free, int num_variables
   return out;
 }
 
-StatusOr<FamilyRequestMethod> DecodeMethod(const JsonNode& n) {
+StatusOr<Method> DecodeMethod(const JsonNode& n) {
   const std::string allowed = "allowed: \"auto\", \"numeric\"";
   if (n.kind != JsonNode::Kind::kString) return InvalidArgument("expected a string, got " + Kind(n) + "; " + allowed, "/method");
-  for (FamilyRequestMethod m : {FamilyRequestMethod::kAuto, FamilyRequestMethod::kNumeric}) {
-    if (n.text == FamilyRequestMethodName(m)) return m;
+  for (Method m : {Method::kAuto, Method::kNumeric}) {
+    if (n.text == MethodName(m)) return m;
   }
   return InvalidArgument("unknown method \"" + n.text + "\"; " + allowed, "/method");
 }

@@ -18,7 +18,7 @@
 //   are identifiers [A-Za-z_][A-Za-z0-9_]*. Order: as written; interval coefficients follow.
 // - "free" (optional): {"name": identifier, "range": [min|null, max|null]} with null =
 //   unbounded; "range" is optional and defaults to [null, null] (all real values).
-// - "method" (optional): "auto" (default) or "numeric" (FamilyRequestMethod); anything else is
+// - "method" (optional): "auto" (default) or "numeric" (FamilyOptions::method); anything else is
 //   InvalidArgument at "/method" naming the allowed values.
 // - "margin" (optional): true or false (default false); another type is InvalidArgument at
 //   "/margin". Whether a margin can be computed (no free parameter) is AnalyzeFamily's check.
@@ -55,7 +55,7 @@ struct FamilyDecodeLimits {
 
 struct FamilyRequest {
   FamilyProblem problem;
-  FamilyRequestMethod method = FamilyRequestMethod::kAuto;
+  Method method = Method::kAuto;  // kAuto or kNumeric
   bool margin = false;
 };
 

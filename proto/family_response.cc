@@ -22,16 +22,13 @@ StatusOr<std::pair<double, json>> ExactForms(const AlgebraicNumber& x, const Dea
   return std::pair<double, json>(forms.value, std::move(forms.exact));
 }
 
-// The conditions' descriptions without the loop label the solvers attach (a family has no
-// loop), each once. Without parameters the four Kharitonov polynomials are the one member:
-// `single_member` drops their labels.
+// The conditions' descriptions, each once. Without parameters the four Kharitonov polynomials
+// are the one member: `single_member` drops their labels.
 json ConditionsJson(const std::vector<BoundaryCondition>& conditions, bool single_member) {
   json out = json::array();
-  const std::string label = std::string(LoopName(Loop::kInner)) + " loop, ";
   std::vector<std::string> seen;
   for (const auto& c : conditions) {
     std::string text = c.Describe();
-    if (text.rfind(label, 0) == 0) text.erase(0, label.size());
     if (single_member && c.source == BoundaryCondition::Source::kKharitonov) {
       const std::size_t colon = text.find(": ");
       if (colon != std::string::npos) text.erase(0, colon + 2);
@@ -134,7 +131,7 @@ StatusOr<std::string> EncodeFamilyResult(const FamilyResult& r, int indent, cons
   json out;
   out["robustly_stable"] = r.robustly_stable ? json(*r.robustly_stable) : json(nullptr);
   out["structure"] = FamilyStructureName(r.structure);
-  out["method"] = r.method == FamilyMethod::kNone ? json(nullptr) : json(FamilyMethodName(r.method));
+  out["method"] = r.method ? json(MethodName(*r.method)) : json(nullptr);
   out["exact"] = r.exact;
   out["reason"] = r.reason.empty() ? json(nullptr) : json(r.reason);
   out["witness"] = r.witness ? WitnessJson(*r.witness, r.witness_free_value, r.has_free) : json(nullptr);

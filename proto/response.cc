@@ -34,7 +34,7 @@ json ConditionJson(const BoundaryCondition& c) {
                      : c.kind == BoundaryCondition::Kind::kLeadingCoefficient ? "leading_coefficient"
                                                                               : "hurwitz_determinant";
   json out = ObjectFor(11);
-  out["loop"] = LoopName(c.loop);
+  out["loop"] = c.loop ? json(LoopName(*c.loop)) : json(nullptr);  // Analyze sets it on every condition
   out["source"] = c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge";
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
   if (c.source != Source::kKharitonov) {
@@ -148,10 +148,17 @@ json FrequencyJson(const Margin& m) {
   return std::isinf(m.frequency) ? json(nullptr) : json(m.frequency);
 }
 
+// Whether the answer decides, and what its set is: beside "exact" and "conservative".
+void PutStanding(json& out, SetStanding standing, bool decided, const std::string& undecided_reason) {
+  out["stable_set_is"] = SetStandingName(standing);
+  out["decided"] = decided;
+  if (!decided) out["undecided_reason"] = undecided_reason;
+}
+
 json ResponseWriter::LoopJson(const LoopAnalysis& l) {
-  json out = ObjectFor(20);
-  if (l.numeric) {
-    const NumericBound& n = *l.numeric;
+  json out = ObjectFor(24);
+  if (const NumericDetails* numeric = l.found.numeric()) {
+    const NumericBound& n = numeric->bound;
     out["g_lower"] = n.g_lower ? json(*n.g_lower) : json(nullptr);
     out["g_lower_exact"] = nullptr;
     out["limited_by"] = json::array();
@@ -161,13 +168,14 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
     out["stable_set"] = NumericSetJson(n.stable_set);
     out["numeric"] = json{{"tolerance", n.tolerance}, {"margin_evaluations", n.margin_evaluations}};
   } else {
-    PutLowerBound(out, l.set.LowerBound());
-    out["stable_set"] = StableSetJson(l.set);
+    PutLowerBound(out, l.found.set.LowerBound());
+    out["stable_set"] = StableSetJson(l.found.set);
   }
   out["structure"] = FamilyStructureName(l.structure);
-  out["method"] = MethodName(l.method);
-  out["exact"] = l.exact;
-  out["conservative"] = l.conservative;
+  out["method"] = MethodName(l.found.method);
+  out["exact"] = l.found.exact;
+  out["conservative"] = l.found.conservative;
+  PutStanding(out, l.standing(), l.decided, l.undecided_reason);
   out["degree"] = l.family.degree();
   json coefficients = json::array();
   const std::vector<std::string> names = VariableNames(l.family);
@@ -193,10 +201,10 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
   common_factor["polynomial"] = std::move(factor);
   common_factor["hurwitz"] = l.common_factor_hurwitz;
   out["common_factor"] = std::move(common_factor);
-  out["critical_points"] = l.critical_points;
-  if (l.method == Method::kEdge) {
-    out["vertices"] = l.vertices;
-    out["edges"] = l.edges;
+  out["critical_points"] = l.found.critical_points;
+  if (const auto* edge = std::get_if<EdgeDetails>(&l.found.details)) {
+    out["vertices"] = edge->vertices;
+    out["edges"] = edge->edges;
   }
   out["notes"] = l.notes;
   if (!l.cross_check.empty() || !l.cross_check_note.empty()) {
@@ -228,8 +236,8 @@ json WitnessJson(const Witness& w) {
 }
 
 json LoopAtJson(const LoopAtG0& l) {
-  json out{{"robustly_stable", l.robustly_stable}};
-  if (!l.robustly_stable) {
+  json out{{"robustly_stable", l.robustly_stable ? json(*l.robustly_stable) : json(nullptr)}};  // null: not decided
+  if (l.robustly_stable != true) {
     out["witness"] = l.witness ? WitnessJson(*l.witness) : json(nullptr);
     if (!l.reason.empty()) out["reason"] = l.reason;
   }
@@ -273,10 +281,10 @@ json AxisSetJson(const std::vector<NumericInterval>& set) {
 }
 
 json PlotsJson(const AnalysisResult& r, const PlotData& p) {
-  const bool numeric = r.inner.method == Method::kNumeric;
-  json sets{{"design", numeric ? AxisSetJson(r.numeric_set) : AxisSetJson(r.set)}};
+  json sets{{"design", r.numeric ? AxisSetJson(r.numeric->intervals) : AxisSetJson(r.set)}};
   for (const LoopAnalysis* l : {&r.inner, &r.outer}) {
-    sets[LoopName(l->loop)] = l->numeric ? AxisSetJson(l->numeric->stable_set) : AxisSetJson(l->set);
+    const NumericDetails* numeric = l->found.numeric();
+    sets[LoopName(l->loop)] = numeric ? AxisSetJson(numeric->bound.stable_set) : AxisSetJson(l->found.set);
   }
   return json{{"numeric", true},
               {"mikhailov", CurvesJson(p.mikhailov)},
@@ -289,25 +297,21 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
   constexpr const char* kStage = "the encoding of the response";
   ResponseWriter writer(deadline);
   if (!writer.Check(kStage)) return writer.status();
-  json out = ObjectFor(16);
-  if (r.inner.method == Method::kNumeric) {
-    out["g_lower"] = r.numeric_g_lower ? json(*r.numeric_g_lower) : json(nullptr);
+  json out = ObjectFor(20);
+  if (r.numeric) {
+    out["g_lower"] = r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr);
     out["g_lower_exact"] = nullptr;
-    out["stable_set"] = NumericSetJson(r.numeric_set);
+    out["stable_set"] = NumericSetJson(r.numeric->intervals);
   } else {
     writer.PutLowerBound(out, r.g_lower ? &*r.g_lower : nullptr);
     out["stable_set"] = writer.StableSetJson(r.set);
   }
   json require = json::array();
-  bool exact = true, conservative = false;
-  for (Loop l : r.require) {
-    require.push_back(LoopName(l));
-    exact = exact && r.loop(l).exact;
-    conservative = conservative || r.loop(l).conservative;
-  }
+  for (Loop l : r.require) require.push_back(LoopName(l));
   out["require"] = std::move(require);
-  out["exact"] = exact;
-  out["conservative"] = conservative;
+  out["exact"] = r.exact();
+  out["conservative"] = r.conservative();
+  PutStanding(out, r.standing(), r.decided, r.undecided_reason);
   json loops = ObjectFor(2);
   loops["inner"] = writer.LoopJson(r.inner);
   if (!writer.Check(kStage)) return writer.status();
@@ -319,7 +323,7 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
     for (const auto& a : r.at_g0) {
       at.push_back(json{{"g0", ToDouble(a.g0)},
                         {"g0_exact", ToString(a.g0)},
-                        {"robustly_stable", a.robustly_stable},
+                        {"robustly_stable", a.robustly_stable ? json(*a.robustly_stable) : json(nullptr)},
                         {"loops", json{{"inner", LoopAtJson(a.inner)}, {"outer", LoopAtJson(a.outer)}}}});
     }
     out["at_g0"] = std::move(at);
@@ -342,7 +346,8 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
     out["plots"] = PlotsJson(r, *plots);
   }
   out["warnings"] = r.warnings;
-  out["summary"] = r.Summary(r.g_lower && r.inner.method != Method::kNumeric ? &writer.Refined(r.g_lower->value) : nullptr);
+  out["hints"] = r.hints;
+  out["summary"] = r.Summary(r.g_lower && !r.numeric ? &writer.Refined(r.g_lower->value) : nullptr);
   out["elapsed_ms"] = r.elapsed_ms;
   if (!writer.Check(kStage)) return writer.status();
   return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);

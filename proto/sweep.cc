@@ -245,25 +245,34 @@ StatusOr<GLowerRequest> DecodeSweepPoint(const SweepRequest& sweep, const SweepV
   return request;
 }
 
-// The top-level bound, stable set and exactness of a result, as in the g-lower response.
+// What a study needs of one point, in the g-lower response's forms: the design's bound and set,
+// what the set is (exact, conservative, standing, decided), what limits the bound, and each
+// loop's bound.
 StatusOr<std::string> EncodeSweepPoint(const SweepValue& value, const AnalysisResult& r, const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(deadline.Check("the encoding of a sweep point"));
   json out = ValueJson(value);
-  if (r.inner.method == Method::kNumeric) {
-    out["g_lower"] = r.numeric_g_lower ? json(*r.numeric_g_lower) : json(nullptr);
-    out["g_lower_exact"] = nullptr;
-    json set = json::array();
-    for (const auto& iv : r.numeric_set) set.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
-    out["stable_set"] = std::move(set);
-  } else {
-    detail::ExactFormsMemo memo;
+  detail::ExactFormsMemo memo;
+  // g_lower, g_lower_exact of an exact bound (nullptr: none).
+  const auto put_bound = [&](json& into, const Boundary* bound) -> Status {
     std::optional<detail::ExactForms> g;
-    if (r.g_lower) {
-      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* e, memo.Of(r.g_lower->value, deadline));
+    if (bound) {
+      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* e, memo.Of(bound->value, deadline));
       g = e->forms;
     }
-    out["g_lower"] = g ? json(g->value) : json(nullptr);
-    out["g_lower_exact"] = g ? g->exact : json(nullptr);
+    into["g_lower"] = g ? json(g->value) : json(nullptr);
+    into["g_lower_exact"] = g ? g->exact : json(nullptr);
+    return Status::Ok();
+  };
+  if (r.numeric) {
+    out["g_lower"] = r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr);
+    out["g_lower_exact"] = nullptr;
+    json set = json::array();
+    for (const auto& iv : r.numeric->intervals) {
+      set.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
+    }
+    out["stable_set"] = std::move(set);
+  } else {
+    DOB_RETURN_IF_ERROR(put_bound(out, r.g_lower ? &*r.g_lower : nullptr));
     json set = json::array();
     for (const auto& iv : r.set.intervals) {
       DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* from_entry, memo.Of(iv.from.value, deadline));
@@ -280,9 +289,32 @@ StatusOr<std::string> EncodeSweepPoint(const SweepValue& value, const AnalysisRe
     }
     out["stable_set"] = std::move(set);
   }
-  bool exact = true;
-  for (Loop l : r.require) exact = exact && r.loop(l).exact;
-  out["exact"] = exact;
+  out["exact"] = r.exact();
+  out["conservative"] = r.conservative();
+  out["stable_set_is"] = SetStandingName(r.standing());
+  out["decided"] = r.decided;
+  if (!r.decided) out["undecided_reason"] = r.undecided_reason;
+  json limited_by = json::array();
+  if (!r.numeric && r.g_lower) {
+    for (const auto& c : r.g_lower->conditions) {
+      limited_by.push_back(json{{"loop", c.loop ? json(LoopName(*c.loop)) : json(nullptr)}, {"description", c.Describe()}});
+    }
+  }
+  out["limited_by"] = std::move(limited_by);
+  json loops = json::object();
+  for (const LoopAnalysis* l : {&r.inner, &r.outer}) {
+    json loop = json::object();
+    if (const NumericDetails* numeric = l->found.numeric()) {
+      loop["g_lower"] = numeric->bound.g_lower ? json(*numeric->bound.g_lower) : json(nullptr);
+      loop["g_lower_exact"] = nullptr;
+    } else {
+      DOB_RETURN_IF_ERROR(put_bound(loop, l->g_lower ? &*l->g_lower : nullptr));
+    }
+    loop["method"] = MethodName(l->found.method);
+    loop["decided"] = l->decided;
+    loops[LoopName(l->loop)] = std::move(loop);
+  }
+  out["loops"] = std::move(loops);
   return out.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 

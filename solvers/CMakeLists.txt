@@ -1,5 +1,5 @@
 # dob::solvers — how answers are found; one entry point Analyze().
-add_library(dob_solvers stable_set.cc g0_sweep.cc kharitonov_stable_set.cc edge_stable_set.cc witness.cc analyze.cc)
+add_library(dob_solvers stable_set.cc stable_set_method.cc g0_sweep.cc kharitonov_stable_set.cc edge_stable_set.cc witness.cc analyze.cc)
 add_library(dob::solvers ALIAS dob_solvers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt 2.7 REQUIRED)

@@ -13,14 +13,39 @@
 
 namespace dob {
 
-const char* MethodName(Method method) {
-  switch (method) {
-    case Method::kAuto: return "auto";
-    case Method::kKharitonov: return "kharitonov";
-    case Method::kEdge: return "edge";
-    case Method::kNumeric: return "numeric";
+const char* SetStandingName(SetStanding standing) {
+  switch (standing) {
+    case SetStanding::kExact: return "exact";
+    case SetStanding::kSubset: return "subset";
+    case SetStanding::kNumeric: return "numeric";
   }
   return "unknown";
+}
+
+SetStanding LoopAnalysis::standing() const {
+  if (found.numeric()) return SetStanding::kNumeric;
+  return found.exact && !found.conservative ? SetStanding::kExact : SetStanding::kSubset;
+}
+
+bool AnalysisResult::exact() const {
+  bool out = true;
+  for (Loop l : require) out = out && loop(l).found.exact;
+  return out;
+}
+
+bool AnalysisResult::conservative() const {
+  bool out = false;
+  for (Loop l : require) out = out || loop(l).found.conservative;
+  return out;
+}
+
+SetStanding AnalysisResult::standing() const {
+  if (numeric) return SetStanding::kNumeric;
+  SetStanding out = SetStanding::kExact;
+  for (Loop l : require) {
+    if (loop(l).standing() != SetStanding::kExact) out = SetStanding::kSubset;
+  }
+  return out;
 }
 
 Status AnalysisOptions::Validate() const {
@@ -70,9 +95,12 @@ Status AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b, const D
   return Status::Ok();
 }
 
+// The hint for an unstable nominal plant, lifted into the summary too.
+constexpr const char* kRequireOuterHint = "use \"require\": [\"outer\"]: the outer controller must stabilise";
+
 StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops& loops, const DobProblem& problem,
-                                   Method method, const ProblemLimits& limits, const NumericBoundOptions& numeric,
-                                   const Deadline& deadline) {
+                                   Method method, const StableSetMethodOptions& options) {
+  const Deadline& deadline = options.deadline;
   LoopAnalysis a;
   a.loop = loop_family.loop;
   a.family = loop_family.reduced;
@@ -82,28 +110,20 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
   DOB_RETURN_IF_ERROR(deadline.Check("the classification of the families"));
   const std::string name = LoopName(a.loop);
 
-  if (a.structure != FamilyStructure::kInterval && a.structure != FamilyStructure::kAffine) {
+  const std::optional<Method> chosen = ChooseMethod(method, a.structure);
+  if (!chosen) {
     return Unsupported(std::string("the ") + name + " loop has " + FamilyStructureName(a.structure) +
                            " structure: neither Kharitonov's nor the Edge theorem is exact for it, and the numeric "
                            "path is not available yet",
                        "/method");
   }
-  // auto: the exact method for the structure. kharitonov on an affine family: its interval hull,
-  // sufficient only. edge: exact for both structures.
-  a.method = method == Method::kAuto
-                 ? (a.structure == FamilyStructure::kInterval ? Method::kKharitonov : Method::kEdge)
-                 : method;
-  a.conservative = a.method == Method::kKharitonov && a.structure != FamilyStructure::kInterval;
-  if (a.method == Method::kEdge) {
-    const int m = static_cast<int>(a.family.parameters.size());
-    if (m > limits.max_edge_parameters) {
-      return LimitExceeded("the " + name + " loop has " + std::to_string(m) + " uncertain parameters; the Edge " +
-                               "theorem analyses m·2^(m−1) = " + std::to_string(m * (1L << (m - 1))) +
-                               " edges, and the limit for it is " + std::to_string(limits.max_edge_parameters) +
-                               " parameters",
-                           "/plant");
-    }
+  const StableSetMethod& solver = StableSetMethodFor(*chosen);
+  a.found.method = *chosen;
+  if (Status limits = solver.CheckLimits(a.family, options.limits); !limits.ok()) {
+    return LimitExceeded("the " + name + " loop has " + limits.message(), "/plant");
   }
+  if (*chosen == Method::kNumeric) a.found.exact = false;
+  a.found.conservative = *chosen == Method::kKharitonov && a.structure != FamilyStructure::kInterval;
 
   if (!loops.nominal_numerator_hurwitz) {
     a.notes.push_back("the nominal numerator Nn = " + problem.nominal.numerator.ToString("s") +
@@ -118,44 +138,41 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
     a.never_stable = true;
     return a;
   }
-  if (a.method == Method::kNumeric) {
-    a.exact = false;
-    DOB_ASSIGN_OR_RETURN(PreparedMargin prepared, PrepareMargin(a.family));
-    // O(100) margin evaluations of O(grid·degree·parameters) flops: milliseconds at the limits.
-    a.numeric = NumericGLower(prepared, numeric);
-    DOB_RETURN_IF_ERROR(deadline.Check("the numeric bound"));
-    if (!a.numeric->g_lower) {
-      a.notes.push_back("no bandwidth up to " + std::to_string(numeric.g0_max) + " makes the " + name +
+  DOB_ASSIGN_OR_RETURN(a.found, solver.Run(a.family, a.structure, options));
+  for (auto& n : a.found.notes) a.notes.push_back(n);
+  if (const NumericDetails* numeric = a.found.numeric()) {
+    if (!numeric->bound.g_lower) {
+      a.notes.push_back("no bandwidth up to " + std::to_string(options.numeric.g0_max) + " makes the " + name +
                         " loop robustly stable (numeric scan)");
+      a.decided = false;
+      a.undecided_reason = "the numeric scan found no bound up to g0 = " + std::to_string(options.numeric.g0_max) +
+                           " and looks no further; \"method\": \"auto\" decides it exactly";
     }
     return a;
   }
-  if (a.method == Method::kEdge) {
-    DOB_ASSIGN_OR_RETURN(EdgeStableSetResult e, EdgeStableSet(a.family, a.loop, deadline));
-    a.set = std::move(e.set);
-    a.critical_points = e.critical_points;
-    a.edges = e.edges;
-    a.vertices = e.vertices;
-    a.exact = e.exact;
-    if (!e.exact) {
-      a.notes.push_back("a bandwidth where several κ-roots of an edge's Hurwitz determinant meet at once was "
-                        "counted as unstable without proof (conservative at that single point)");
+  // The evidence is the family's; this orchestrator knows which loop the family is.
+  for (auto& iv : a.found.set.intervals) {
+    for (auto& c : iv.from.conditions) c.loop = a.loop;
+    if (iv.to) {
+      for (auto& c : iv.to->conditions) c.loop = a.loop;
     }
-  } else {
-    DOB_ASSIGN_OR_RETURN(KharitonovStableSetResult k, KharitonovStableSet(a.family, a.loop, deadline));
-    a.set = std::move(k.set);
-    a.critical_points = k.critical_points;
-    a.pieces = k.pieces;
   }
-  if (!a.set.empty() && !a.set.intervals.back().to) {
-    DOB_RETURN_IF_ERROR(AttachCrossingFrequencies(a.family, a.set.intervals.back().from, deadline));
+  if (!a.found.set.empty() && !a.found.set.intervals.back().to) {
+    DOB_RETURN_IF_ERROR(AttachCrossingFrequencies(a.family, a.found.set.intervals.back().from, deadline));
   }
-  if (const Boundary* bound = a.set.LowerBound()) a.g_lower = *bound;
+  if (const Boundary* bound = a.found.set.LowerBound()) a.g_lower = *bound;
   const std::optional<std::pair<Rational, Rational>> lead = FixedLeadingRange(a.family);
   if (lead && lead->first <= 0 && lead->second >= 0) {
     a.notes.push_back("degree drop: the leading coefficient (of s^" + std::to_string(a.family.degree()) +
                       ") ranges over an interval containing 0 for every g0, so some member loses degree and the "
                       "family is not robustly stable at any bandwidth");
+  } else if (!a.g_lower && a.found.conservative) {
+    a.decided = false;
+    a.undecided_reason = "Kharitonov's theorem on the interval hull is only sufficient for this " +
+                         std::string(FamilyStructureName(a.structure)) + " family: it found no bound, which does not "
+                         "mean there is none; the Edge theorem decides it exactly: use \"method\": \"edge\" (or \"auto\")";
+    a.notes.push_back("not decided: the interval hull of the " + name + " loop is not robustly stable at any "
+                      "bandwidth, but the hull holds more polynomials than the family; " + a.undecided_reason);
   } else if (!a.g_lower && a.loop == Loop::kInner && !loops.nominal_denominator_hurwitz) {
     a.notes.push_back("the nominal plant is unstable (Dn = " + problem.nominal.denominator.ToString("s") +
                       " is not Hurwitz): as g0 grows the inner loop's poles approach the roots of Dn, so no bandwidth "
@@ -220,7 +237,7 @@ Status CrossCheck(LoopAnalysis& l, const NumericBoundOptions& numeric, const Dea
     l.cross_check_note = "nothing to cross-check: the loop is not robustly stable for any g0";
     return Status::Ok();
   }
-  const NumericBound bound = l.numeric ? *l.numeric : NumericGLower(*prepared, numeric);
+  const NumericBound bound = l.found.numeric() ? l.found.numeric()->bound : NumericGLower(*prepared, numeric);
   DOB_RETURN_IF_ERROR(deadline.Check("the numeric bound of the cross-check"));
   MinG0Result brent;
   brent.solver = "brent:margin";
@@ -249,8 +266,8 @@ Status CrossCheck(LoopAnalysis& l, const NumericBoundOptions& numeric, const Dea
 }
 
 bool LoopContains(const LoopAnalysis& l, const Rational& g0) {
-  if (l.numeric) return NumericContains(l.numeric->stable_set, ToDouble(g0));
-  return l.set.Contains(g0);
+  if (const NumericDetails* numeric = l.found.numeric()) return NumericContains(numeric->bound.stable_set, ToDouble(g0));
+  return l.found.set.Contains(g0);
 }
 
 std::string NumericSetText(const std::vector<NumericInterval>& set) {
@@ -273,17 +290,21 @@ std::string NumericSetText(const std::vector<NumericInterval>& set) {
 StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0, const Deadline& deadline) {
   LoopAtG0 out;
   out.robustly_stable = LoopContains(l, g0);
-  if (out.robustly_stable) return out;
-  if (!l.common_factor_hurwitz || l.set.empty()) {
+  if (*out.robustly_stable) return out;
+  // A sufficient method's note says "not decided": a witness, when there is one, decides instead.
+  if (!l.common_factor_hurwitz || (l.found.set.empty() && !l.found.conservative)) {
     if (!l.notes.empty()) out.reason = l.notes.front();
   }
   if (!l.common_factor_hurwitz) return out;
   DOB_ASSIGN_OR_RETURN(out.witness, FindWitness(l.family, g0, l.structure == FamilyStructure::kInterval, deadline));
-  if (!out.witness && out.reason.empty()) {
-    out.reason = l.conservative
-                     ? "no vertex or edge member is unstable at this g0: the method used is only sufficient here"
-                     : "the loop fails at this g0 only at an irrational point of an edge, where Δ_{n−1} touches zero "
-                       "without changing sign: no member with rational parameters shows it";
+  if (!out.witness && l.found.conservative) {
+    // Outside a sufficient method's set and no member shows instability: not decided.
+    out.robustly_stable = std::nullopt;
+    out.reason = "not decided: no vertex or edge member is unstable at this g0, and the method used is only "
+                 "sufficient here; \"method\": \"edge\" decides it";
+  } else if (!out.witness && out.reason.empty()) {
+    out.reason = "the loop fails at this g0 only at an irrational point of an edge, where Δ_{n−1} touches zero "
+                 "without changing sign: no member with rational parameters shows it";
   }
   return out;
 }
@@ -292,28 +313,46 @@ StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0, const 
 
 std::string AnalysisResult::Summary(const AlgebraicNumber* refined_g_lower) const {
   std::ostringstream out;
-  if (inner.method == Method::kNumeric) {
-    if (!numeric_g_lower) return "no finite g_lower found (numeric): no scanned bandwidth makes the required loops robustly stable";
+  const auto hinted = [this](std::ostringstream& text) {
+    for (const auto& h : hints) text << "; hint: " << h;
+    return text.str();
+  };
+  if (numeric) {
+    if (!numeric->g_lower) {
+      out << "no finite g_lower found (numeric): no scanned bandwidth makes the required loops robustly stable";
+      return hinted(out);
+    }
     out.precision(13);
-    out << "g_lower ≈ " << *numeric_g_lower << " (numeric: root of the robustness margin ρ(g0) = 1)";
-    return out.str();
+    out << "g_lower ≈ " << *numeric->g_lower << " (numeric: root of the robustness margin ρ(g0) = 1)";
+    return hinted(out);
   }
-  if (!g_lower) {
+  if (!g_lower && !decided) {
+    out << "not decided: " << undecided_reason;
+  } else if (!g_lower) {
     out << "no finite g_lower: no bandwidth makes the required loops robustly stable";
   } else {
-    out << "g_lower = " << (refined_g_lower != nullptr ? *refined_g_lower : g_lower->value).ToDecimal(13);
+    const std::string value = (refined_g_lower != nullptr ? *refined_g_lower : g_lower->value).ToDecimal(13);
+    if (standing() == SetStanding::kSubset) {
+      // A subset's left end bounds the true g_lower from above only.
+      out << "every g0 > " << value << " is robustly stable (a sufficient bound: the true g_lower may be lower";
+      if (conservative()) out << "; \"method\": \"edge\" gives it exactly";
+      out << ")";
+    } else {
+      out << "g_lower = " << value;
+    }
     if (!g_lower->conditions.empty()) out << " (" << g_lower->conditions.front().Describe() << ")";
   }
-  return out.str();
+  return hinted(out);
 }
 
 std::string AnalysisResult::Report() const {
   std::ostringstream out;
   out << Summary() << "\n";
   for (const LoopAnalysis* l : {&inner, &outer}) {
-    out << LoopName(l->loop) << " loop: " << FamilyStructureName(l->structure) << ", " << MethodName(l->method)
-        << (l->conservative ? " (conservative)" : "") << ", degree " << l->family.degree()
-        << ", stable set " << (l->numeric ? NumericSetText(l->numeric->stable_set) : SetText(l->set)) << "\n";
+    out << LoopName(l->loop) << " loop: " << FamilyStructureName(l->structure) << ", " << MethodName(l->found.method)
+        << (l->found.conservative ? " (conservative)" : "") << ", degree " << l->family.degree()
+        << ", stable set "
+        << (l->found.numeric() ? NumericSetText(l->found.numeric()->bound.stable_set) : SetText(l->found.set)) << "\n";
     for (const auto& n : l->notes) out << "  note: " << n << "\n";
   }
   for (const auto& w : warnings) out << "warning: " << w << "\n";
@@ -331,23 +370,38 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   AnalysisResult r;
   r.require = problem.require;
   r.warnings = loops.warnings;
-  DOB_ASSIGN_OR_RETURN(r.inner, AnalyzeLoop(loops.inner, loops, problem, options.method, options.limits, options.numeric, deadline));
-  DOB_ASSIGN_OR_RETURN(r.outer, AnalyzeLoop(loops.outer, loops, problem, options.method, options.limits, options.numeric, deadline));
+  const StableSetMethodOptions method_options{options.limits, options.numeric, deadline};
+  DOB_ASSIGN_OR_RETURN(r.inner, AnalyzeLoop(loops.inner, loops, problem, options.method, method_options));
+  DOB_ASSIGN_OR_RETURN(r.outer, AnalyzeLoop(loops.outer, loops, problem, options.method, method_options));
   bool first = true;
   for (Loop l : problem.require) {
-    r.set = first ? r.loop(l).set : Intersect(r.set, r.loop(l).set);
+    r.set = first ? r.loop(l).found.set : Intersect(r.set, r.loop(l).found.set);
     first = false;
   }
   if (const Boundary* bound = r.set.LowerBound()) r.g_lower = *bound;
   if (options.method == Method::kNumeric) {
+    AnalysisResult::NumericSet numeric;
     first = true;
     for (Loop l : problem.require) {
       const LoopAnalysis& la = r.loop(l);
-      const std::vector<NumericInterval> set = la.numeric ? la.numeric->stable_set : std::vector<NumericInterval>{};
-      r.numeric_set = first ? set : IntersectNumeric(r.numeric_set, set);
+      const std::vector<NumericInterval> set =
+          la.found.numeric() ? la.found.numeric()->bound.stable_set : std::vector<NumericInterval>{};
+      numeric.intervals = first ? set : IntersectNumeric(numeric.intervals, set);
       first = false;
     }
-    if (!r.numeric_set.empty() && !r.numeric_set.back().to) r.numeric_g_lower = r.numeric_set.back().from;
+    if (!numeric.intervals.empty() && !numeric.intervals.back().to) numeric.g_lower = numeric.intervals.back().from;
+    r.numeric = std::move(numeric);
+  }
+  if (!(r.numeric ? r.numeric->g_lower.has_value() : r.g_lower.has_value())) {
+    for (Loop l : problem.require) {
+      if (r.loop(l).decided || !r.decided) continue;
+      r.decided = false;
+      r.undecided_reason = std::string("the ") + LoopName(l) + " loop: " + r.loop(l).undecided_reason;
+    }
+  }
+  const bool inner_required = std::find(r.require.begin(), r.require.end(), Loop::kInner) != r.require.end();
+  if (inner_required && !r.inner.never_stable && !r.inner.g_lower && !loops.nominal_denominator_hurwitz) {
+    r.hints.push_back(kRequireOuterHint);
   }
   if (options.cross_check) {
     for (LoopAnalysis* l : {&r.inner, &r.outer}) {
@@ -366,8 +420,17 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
     at.g0 = g0;
     DOB_ASSIGN_OR_RETURN(at.inner, CheckLoopAt(r.inner, g0, deadline));
     DOB_ASSIGN_OR_RETURN(at.outer, CheckLoopAt(r.outer, g0, deadline));
-    at.robustly_stable = options.method == Method::kNumeric ? NumericContains(r.numeric_set, ToDouble(g0))
-                                                            : r.set.Contains(g0);
+    at.robustly_stable = r.numeric ? NumericContains(r.numeric->intervals, ToDouble(g0)) : r.set.Contains(g0);
+    if (!*at.robustly_stable) {
+      // Undecided when no required loop is shown unstable and one is undecided.
+      bool shown = false, open = false;
+      for (Loop l : r.require) {
+        const LoopAtG0& v = l == Loop::kInner ? at.inner : at.outer;
+        shown = shown || v.robustly_stable == false;
+        open = open || !v.robustly_stable.has_value();
+      }
+      if (!shown && open) at.robustly_stable = std::nullopt;
+    }
     r.at_g0.push_back(std::move(at));
     DOB_RETURN_IF_ERROR(deadline.Check("the witness search"));
   }

@@ -19,17 +19,10 @@
 #include "solvers/margin.h"
 #include "solvers/min_g0.h"
 #include "solvers/stable_set.h"
+#include "solvers/stable_set_method.h"
 #include "solvers/witness.h"
 
 namespace dob {
-
-enum class Method {
-  kAuto,        // the exact method that fits the structure: interval → Kharitonov, affine → edge
-  kKharitonov,  // Kharitonov on the interval hull: exact for interval, conservative for affine
-  kEdge,        // Edge theorem: exact for interval and affine families
-  kNumeric,     // root finding in g0 on the robustness margin ρ(g0) − 1 (margin.h): numeric
-};
-const char* MethodName(Method method);  // "auto", "kharitonov", "edge", "numeric"
 
 struct AnalysisOptions {
   Method method = Method::kAuto;
@@ -53,40 +46,46 @@ struct AnalysisOptions {
 
 // One loop at one requested bandwidth.
 struct LoopAtG0 {
-  bool robustly_stable = false;
+  // nullopt: not decided (outside a sufficient method's set, and no member shows instability).
+  std::optional<bool> robustly_stable = false;
   std::optional<Witness> witness;  // when not robustly stable and a member shows it
   std::string reason;              // when there is no member to show (e.g. a shared unstable factor)
 };
 
 struct AnalysisAtG0 {
   Rational g0;
-  bool robustly_stable = false;  // over the required loops
+  std::optional<bool> robustly_stable = false;  // over the required loops; nullopt: not decided
   LoopAtG0 inner, outer;
 };
+
+// What the answer's set is, for a reader: the true set, a subset of it (a method that is only
+// sufficient, or a point decided without proof), or a numeric estimate.
+enum class SetStanding { kExact, kSubset, kNumeric };
+const char* SetStandingName(SetStanding standing);  // "exact", "subset", "numeric"
 
 struct LoopAnalysis {
   Loop loop = Loop::kInner;
   FamilyStructure structure = FamilyStructure::kInterval;
-  Method method = Method::kKharitonov;  // the method actually used
-  bool exact = true;          // exact arithmetic throughout
-  bool conservative = false;  // the method is only sufficient (Kharitonov on an affine hull)
   PolynomialFamily family;    // the analysed family (shared factor removed)
   Polynomial common_factor;   // monic, in s; 1 when none
   bool common_factor_hurwitz = true;
   bool never_stable = false;  // internally unstable or a non-Hurwitz shared factor: no g0 helps
-  StableSetInG0 set;
-  std::optional<Boundary> g_lower;  // nullopt: no finite bound
+  // What the stable-set method found (method, exactness, set, its own details); its evidence is
+  // labelled with this loop. For a never-stable loop the method did not run: its set is empty.
+  StableSetOfFamily found;
+  std::optional<Boundary> g_lower;  // of found.set; nullopt: no finite bound
+  // false when the method could not decide the question it was asked: a sufficient method (or a
+  // numeric scan over a finite range) that found no bound says nothing about whether one
+  // exists. `undecided_reason` then names the method that decides it.
+  bool decided = true;
+  std::string undecided_reason;
   std::vector<std::string> notes;   // why a set is empty or bounded, in words
-  int critical_points = 0;
-  int pieces = 0;    // Kharitonov: pieces of the g0 axis
-  int vertices = 0;  // edge: vertices and edges of the parameter box analysed
-  int edges = 0;
-  // Method kNumeric: the numeric bound and set (then `set` and `g_lower` above stay empty).
-  std::optional<NumericBound> numeric;
   // AnalysisOptions::cross_check: "brent:margin" (the numeric bound) then NLopt and Ipopt;
   // empty when the loop has no positive g_lower to check. `cross_check_note` says why not.
   std::vector<MinG0Result> cross_check;
   std::string cross_check_note;
+
+  SetStanding standing() const;
 };
 
 // Both loops' margins at one requested bandwidth.
@@ -103,12 +102,26 @@ struct AnalysisResult {
   std::vector<std::string> warnings;
   std::vector<AnalysisAtG0> at_g0;   // one per AnalysisOptions::at_g0, in order
   std::vector<MarginAtG0> margins;   // one per AnalysisOptions::margins_g0, in order
-  // Method kNumeric: the intersection over the required loops, numerically.
-  std::vector<NumericInterval> numeric_set;
-  std::optional<double> numeric_g_lower;
+  // Method kNumeric: the intersection over the required loops, numerically (then `set` and
+  // `g_lower` above stay empty).
+  struct NumericSet {
+    std::vector<NumericInterval> intervals;
+    std::optional<double> g_lower;
+  };
+  std::optional<NumericSet> numeric;
+  // As LoopAnalysis::decided, over the required loops: false when no finite g_lower was found
+  // and a required loop is undecided. `undecided_reason` is the first such loop's.
+  bool decided = true;
+  std::string undecided_reason;
+  // Advice lifted from the loops' notes into the summary (e.g. `"require": ["outer"]` for an
+  // unstable nominal plant).
+  std::vector<std::string> hints;
   double elapsed_ms = 0;             // analysis time, wall clock
 
   const LoopAnalysis& loop(Loop l) const { return l == Loop::kInner ? inner : outer; }
+  bool exact() const;           // every required loop exact
+  bool conservative() const;    // some required loop's method only sufficient
+  SetStanding standing() const; // of `set` (or `numeric`)
   // One line: "g_lower = 24.0173230361747 (outer loop, ...)". `refined_g_lower` (optional) is
   // g_lower itself, already refined by the caller, which saves refining it again here.
   std::string Summary(const AlgebraicNumber* refined_g_lower = nullptr) const;

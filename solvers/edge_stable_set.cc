@@ -37,10 +37,9 @@ std::vector<Rational> AtG0(const std::vector<Polynomial>& coefficients, const Ra
   return out;
 }
 
-BoundaryCondition Evidence(Loop loop, Source source, Kind kind, int order,
+BoundaryCondition Evidence(Source source, Kind kind, int order,
                            const std::vector<UncertainParameter>& parameters, unsigned corner, int varying) {
   BoundaryCondition b;
-  b.loop = loop;
   b.source = source;
   b.kind = kind;
   b.order = order;
@@ -52,13 +51,13 @@ BoundaryCondition Evidence(Loop loop, Source source, Kind kind, int order,
   return b;
 }
 
-StatusOr<SweepResult> VertexSet(const std::vector<Polynomial>& v, const Polynomial& delta, Loop loop,
+StatusOr<SweepResult> VertexSet(const std::vector<Polynomial>& v, const Polynomial& delta,
                                 const std::vector<UncertainParameter>& parameters, unsigned corner,
                                 RootIsolationCache& cache, const Deadline& deadline) {
   const int n = static_cast<int>(v.size()) - 1;
   std::vector<SweepCondition> conditions;
   const auto add = [&](Kind kind, int order, Polynomial p) {
-    conditions.push_back({std::move(p), Evidence(loop, Source::kVertex, kind, order, parameters, corner, -1)});
+    conditions.push_back({std::move(p), Evidence(Source::kVertex, kind, order, parameters, corner, -1)});
   };
   add(Kind::kConstantTerm, 0, v.front());
   if (n >= 1) add(Kind::kLeadingCoefficient, n, v.back());
@@ -114,7 +113,7 @@ StatusOr<bool> BernsteinCertifiesNoRoot(const BivariatePolynomial& d, const Dead
 
 // {g0 > 0 : Δ_{n−1} of the edge has no zero for κ ∈ [0, 1]} (vertices aside).
 StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const std::vector<Polynomial>& b,
-                                      const Polynomial& delta_a, const Polynomial& delta_b, Loop loop,
+                                      const Polynomial& delta_a, const Polynomial& delta_b,
                                       const std::vector<UncertainParameter>& parameters, unsigned corner, int varying,
                                       bool& exact, RootIsolationCache& cache, const Deadline& deadline) {
   const int n = static_cast<int>(a.size()) - 1;
@@ -122,7 +121,7 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
     // Degree ≤ 1: Hurwitz iff the coefficients share a strict sign, which the vertices settle
     // except for a sign change of the leading coefficient along the edge.
     std::vector<SweepCondition> ends;
-    BoundaryCondition what = Evidence(loop, Source::kEdge, Kind::kLeadingCoefficient, n, parameters, corner, varying);
+    BoundaryCondition what = Evidence(Source::kEdge, Kind::kLeadingCoefficient, n, parameters, corner, varying);
     ends.push_back({a.back(), what});
     ends.push_back({b.back(), what});
     return SweepG0(
@@ -141,7 +140,7 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
     samples.push_back(std::move(sample));
   }
   DOB_ASSIGN_OR_RETURN(const BivariatePolynomial d, BivariatePolynomial::InterpolateInKappa(samples, deadline));
-  const BoundaryCondition base = Evidence(loop, Source::kEdge, Kind::kHurwitzDeterminant, n - 1, parameters, corner, varying);
+  const BoundaryCondition base = Evidence(Source::kEdge, Kind::kHurwitzDeterminant, n - 1, parameters, corner, varying);
   if (d.is_zero()) return SweepResult{};  // Δ_{n−1} ≡ 0 on the edge: never stable
   // Two Hurwitz vertices may have leading coefficients of opposite sign (one all negative): the
   // leading coefficient, affine in κ, then vanishes inside the edge — a degree drop. The edge
@@ -276,7 +275,7 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
 
 }  // namespace
 
-StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop loop, const Deadline& deadline) {
+StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, const Deadline& deadline) {
   const std::vector<AffineCoefficient> form = AffineForm(family);
   const std::vector<UncertainParameter>& parameters = family.parameters;
   const int m = static_cast<int>(parameters.size());
@@ -300,7 +299,7 @@ StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop
     if (n >= 2) {
       DOB_ASSIGN_OR_RETURN(delta[corner], HurwitzDeterminant(vertex[corner], n - 1, deadline));
     }
-    DOB_ASSIGN_OR_RETURN(SweepResult v, VertexSet(vertex[corner], delta[corner], loop, parameters, corner, cache, deadline));
+    DOB_ASSIGN_OR_RETURN(SweepResult v, VertexSet(vertex[corner], delta[corner], parameters, corner, cache, deadline));
     result.critical_points += v.critical_points;
     meet(v.set);
     DOB_RETURN_IF_ERROR(deadline.Check("the vertex analysis"));
@@ -309,7 +308,7 @@ StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop
     for (unsigned corner = 0; corner < corners && !set.empty(); ++corner) {
       if ((corner >> j) & 1u) continue;  // each edge once: from its lower end along parameter j
       const unsigned other = corner | (1u << j);
-      DOB_ASSIGN_OR_RETURN(SweepResult e, EdgeInteriorSet(vertex[corner], vertex[other], delta[corner], delta[other], loop,
+      DOB_ASSIGN_OR_RETURN(SweepResult e, EdgeInteriorSet(vertex[corner], vertex[other], delta[corner], delta[other],
                                                           parameters, corner, j, result.exact, cache, deadline));
       result.critical_points += e.critical_points;
       meet(e.set);

@@ -29,12 +29,12 @@ struct EdgeStableSetResult {
   bool exact = true;         // false if a degenerate point was decided conservatively (as unstable)
 };
 
-// Requires structure kInterval or kAffine (asserted by AffineForm). `loop` labels the evidence.
+// Requires structure kInterval or kAffine (asserted by AffineForm).
 // DeadlineExceeded when `deadline` passes (or is cancelled): it is handed to every step of every
 // vertex and edge (Hurwitz determinants, interpolation, elimination, root isolation, the gap and
 // point tests), so the analysis stops within one such step; InternalError if a library fails.
 // Cost: per edge n Hurwitz determinants in g0, one discriminant and one subresultant in κ, one
 // root isolation and one κ-root isolation per gap sample.
-StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, Loop loop, const Deadline& deadline);
+StatusOr<EdgeStableSetResult> EdgeStableSet(const PolynomialFamily& family, const Deadline& deadline);
 
 }  // namespace dob

@@ -8,9 +8,7 @@
 
 #include "polynomial/real_roots.h"
 #include "polynomial/deadline.h"
-#include "solvers/edge_stable_set.h"
 #include "solvers/g0_sweep.h"
-#include "solvers/kharitonov_stable_set.h"
 #include "solvers/linear_substitution.h"
 
 namespace dob {
@@ -22,25 +20,11 @@ std::string FamilyProblem::CoefficientPointer(int k) const { return "/coefficien
 Status FamilyOptions::Validate() const {
   DOB_RETURN_IF_ERROR(limits.Validate());
   if (search.max_evaluations < 0) return InvalidArgument("the search budget must not be negative");
+  if (method != Method::kAuto && method != Method::kNumeric) {
+    return InvalidArgument(std::string("a family given directly takes method \"auto\" or \"numeric\", not \"") +
+                           MethodName(method) + "\"");
+  }
   return Status::Ok();
-}
-
-const char* FamilyRequestMethodName(FamilyRequestMethod method) {
-  switch (method) {
-    case FamilyRequestMethod::kAuto: return "auto";
-    case FamilyRequestMethod::kNumeric: return "numeric";
-  }
-  return "unknown";
-}
-
-const char* FamilyMethodName(FamilyMethod method) {
-  switch (method) {
-    case FamilyMethod::kNone: return "none";
-    case FamilyMethod::kKharitonov: return "kharitonov";
-    case FamilyMethod::kEdge: return "edge";
-    case FamilyMethod::kNumeric: return "numeric";
-  }
-  return "unknown";
 }
 
 std::vector<Rational> SearchFreeValues(const std::optional<Rational>& min, const std::optional<Rational>& max) {
@@ -259,28 +243,20 @@ struct SolverRun {
   int critical_points = 0;
 };
 
-// The exact stable set in g0 > 0, degree invariance included: both solvers require the leading
-// coefficient to keep one strict sign over the box (the evidence is labelled with a loop the
-// family does not have; the encoder drops that label).
-StatusOr<SolverRun> RunSolver(const PolynomialFamily& f, FamilyMethod method, const Deadline& deadline) {
-  SolverRun run;
-  if (method == FamilyMethod::kEdge) {
-    DOB_ASSIGN_OR_RETURN(EdgeStableSetResult e, EdgeStableSet(f, Loop::kInner, deadline));
-    run.set = std::move(e.set);
-    run.exact = e.exact;
-    run.critical_points = e.critical_points;
-  } else {
-    DOB_ASSIGN_OR_RETURN(KharitonovStableSetResult k, KharitonovStableSet(f, Loop::kInner, deadline));
-    run.set = std::move(k.set);
-    run.critical_points = k.critical_points;
-  }
-  return run;
+// The exact stable set in g0 > 0, degree invariance included: both exact methods require the
+// leading coefficient to keep one strict sign over the box.
+StatusOr<SolverRun> RunSolver(const PolynomialFamily& f, FamilyStructure structure, Method method,
+                              const Deadline& deadline) {
+  StableSetMethodOptions options;
+  options.deadline = deadline;
+  DOB_ASSIGN_OR_RETURN(StableSetOfFamily found, StableSetMethodFor(method).Run(f, structure, options));
+  return SolverRun{std::move(found.set), found.exact, found.critical_points};
 }
 
 // Robust stability of a family free of g0: its set in g0 is all of (0, ∞) or empty.
-StatusOr<bool> StableWithoutFree(const PolynomialFamily& f, FamilyMethod method, const Deadline& deadline,
+StatusOr<bool> StableWithoutFree(const PolynomialFamily& f, Method method, const Deadline& deadline,
                                  FamilyResult& result) {
-  DOB_ASSIGN_OR_RETURN(SolverRun run, RunSolver(f, method, deadline));
+  DOB_ASSIGN_OR_RETURN(SolverRun run, RunSolver(f, result.structure, method, deadline));
   result.exact = result.exact && run.exact;
   result.critical_points += run.critical_points;
   if (run.set.empty()) return false;
@@ -412,7 +388,7 @@ void CompleteWitnessPoint(const FamilyProblem& p, Witness& w) {
   w.parameters = std::move(full);
 }
 
-StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, FamilyMethod method,
+StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, Method method,
                                                   const std::optional<Rational>& a, const std::optional<Rational>& b,
                                                   const Deadline& deadline, FamilyResult& result) {
   std::vector<FreeInterval> pieces;
@@ -424,7 +400,7 @@ StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, Fam
     DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
     const PolynomialFamily mapped = MapFree(f, offset, scale);
     DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
-    DOB_ASSIGN_OR_RETURN(SolverRun r, RunSolver(mapped, method, deadline));
+    DOB_ASSIGN_OR_RETURN(SolverRun r, RunSolver(mapped, result.structure, method, deadline));
     result.exact = result.exact && r.exact;
     result.critical_points += r.critical_points;
     if (cut) {
@@ -644,7 +620,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
     // No exact theorem: the search decides when it finds a member, and only then.
     const char* structure_reason =
         result.structure == FamilyStructure::kMultilinear ? kMultilinearReason : kPolynomialReason;
-    result.method = FamilyMethod::kNumeric;
+    result.method = Method::kNumeric;
     std::optional<Witness> w;
     DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, deadline, w));
     if (w) {
@@ -667,25 +643,21 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
     return finish();
   }
   const bool interval = result.structure == FamilyStructure::kInterval;
-  result.method = interval ? FamilyMethod::kKharitonov : FamilyMethod::kEdge;
-  const int m = static_cast<int>(family.parameters.size());
-  if (!interval && m > options.limits.max_edge_parameters) {
-    return LimitExceeded("the family is affine in " + std::to_string(m) + " uncertain parameters; the Edge theorem " +
-                             "analyses m·2^(m−1) = " + std::to_string(m * (1L << (m - 1))) +
-                             " edges, and the limit for it is " + std::to_string(options.limits.max_edge_parameters) +
-                             " parameters",
-                         "/parameters");
+  const Method method = *ChooseMethod(Method::kAuto, result.structure);
+  result.method = method;
+  if (Status limits = StableSetMethodFor(method).CheckLimits(family, options.limits); !limits.ok()) {
+    return LimitExceeded("the family is affine in " + limits.message(), "/parameters");
   }
   result.exact = true;
 
   // The verdict, and a rational value of the free parameter where the family is unstable.
   std::optional<Rational> unstable_at;
   if (!problem.free) {
-    DOB_ASSIGN_OR_RETURN(bool stable, StableWithoutFree(family, result.method, deadline, result));
+    DOB_ASSIGN_OR_RETURN(bool stable, StableWithoutFree(family, method, deadline, result));
     result.robustly_stable = stable;
   } else {
     DOB_ASSIGN_OR_RETURN(result.stable_set,
-                         FreeStableSet(family, result.method, result.free_min, result.free_max, deadline, result));
+                         FreeStableSet(family, method, result.free_min, result.free_max, deadline, result));
     result.robustly_stable = CoversRange(result.stable_set, result.free_min, result.free_max);
     if (!*result.robustly_stable) {
       DOB_ASSIGN_OR_RETURN(unstable_at, FirstUnstableSample(result.stable_set, result.free_min, result.free_max, deadline));
@@ -694,13 +666,13 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
   if (!*result.robustly_stable) DOB_RETURN_IF_ERROR(ExplainInstability(problem, interval, unstable_at, deadline, result));
   if (options.margin) DOB_RETURN_IF_ERROR(AddMargin(family, result, deadline));
 
-  if (options.method == FamilyRequestMethod::kNumeric) {
+  if (options.method == Method::kNumeric) {
     // A cross-check only: the exact answer stands; a verified member inside what it calls
     // stable would be a fault in one of the two paths.
     std::optional<Witness> w;
     DOB_ASSIGN_OR_RETURN(result.search, RunSearch(family, problem.free, search_values, options.search, deadline, w));
     result.notes.push_back(std::string("the numeric worst-case search ran as a cross-check; the verdict is the exact ") +
-                           FamilyMethodName(result.method) + " one");
+                           MethodName(method) + " one");
     const bool contradicts =
         w && (problem.free ? InStableSet(result.stable_set, *result.search->found_at) : *result.robustly_stable);
     if (contradicts) {

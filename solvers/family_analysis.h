@@ -58,6 +58,7 @@
 #include "polynomial/deadline.h"
 #include "solvers/margin.h"
 #include "solvers/stable_set.h"
+#include "solvers/stable_set_method.h"
 #include "solvers/witness.h"
 #include "solvers/worst_case.h"
 
@@ -91,13 +92,6 @@ struct FamilyProblem {
   std::string CoefficientPointer(int k) const;
 };
 
-// What the request asks for (the wire's "method").
-enum class FamilyRequestMethod {
-  kAuto,     // interval → Kharitonov, affine → Edge theorem (exact); multilinear/polynomial → search
-  kNumeric,  // the same, plus the worst-case search as a cross-check on interval/affine families
-};
-const char* FamilyRequestMethodName(FamilyRequestMethod method);  // "auto", "numeric"
-
 struct FamilyOptions {
   // max_degree bounds the degree in s and the degree in the free parameter; max_parameters
   // the box parameters (constants and interval coefficients included); max_edge_parameters the
@@ -105,15 +99,15 @@ struct FamilyOptions {
   ProblemLimits limits;
   // When the analysis must stop (polynomial/deadline.h); Never() by default.
   Deadline deadline = Deadline::Never();
-  FamilyRequestMethod method = FamilyRequestMethod::kAuto;
+  // kAuto: the exact method the structure takes (ChooseMethod), or the search where none is
+  // exact; kNumeric: the same, plus the worst-case search as a cross-check on interval and affine
+  // families. The other methods are not offered for a family given directly (Validate).
+  Method method = Method::kAuto;
   bool margin = false;  // report the robustness margin ρ (no free parameter allowed)
   // Seed and budget of each worst-case search run; its deadline is set from `deadline`.
   WorstCaseOptions search;
-  Status Validate() const;  // also: search.max_evaluations >= 0
+  Status Validate() const;  // also: search.max_evaluations >= 0, method kAuto or kNumeric
 };
-
-enum class FamilyMethod { kNone, kKharitonov, kEdge, kNumeric };
-const char* FamilyMethodName(FamilyMethod method);  // "none", "kharitonov", "edge", "numeric"
 
 // The values of g the worst-case search tries for a family with a free parameter over
 // [min, max] (unset = unbounded), increasing: five equally spaced points of a bounded range
@@ -152,9 +146,9 @@ struct FamilyResult {
   // search), see `reason`. Never true from the search.
   std::optional<bool> robustly_stable;
   FamilyStructure structure = FamilyStructure::kInterval;
-  // kKharitonov / kEdge for interval / affine families; kNumeric for multilinear / polynomial
-  // ones (the search); kNone only when nothing ran.
-  FamilyMethod method = FamilyMethod::kNone;
+  // kKharitonov / kEdge for interval / affine families (ChooseMethod); kNumeric for multilinear
+  // / polynomial ones (the search); nullopt only when nothing ran.
+  std::optional<Method> method;
   // The verdict and the stable set are exact (false when undecided, or when the Edge theorem
   // decided a degenerate point conservatively as unstable). True for a verdict from a member
   // found by the search: that member is verified exactly.
@@ -171,7 +165,7 @@ struct FamilyResult {
   // within [free_min, free_max]. Never computed by the search (has_stable_set() false).
   std::vector<FreeInterval> stable_set;
   bool has_stable_set() const {
-    return has_free && (method == FamilyMethod::kKharitonov || method == FamilyMethod::kEdge);
+    return has_free && (method == Method::kKharitonov || method == Method::kEdge);
   }
 
   // The worst-case search, when it ran (multilinear/polynomial families; method kNumeric).

@@ -126,8 +126,7 @@ class IntegerHull {
 
 }  // namespace
 
-StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& family, Loop loop,
-                                                        const Deadline& deadline) {
+StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& family, const Deadline& deadline) {
   const int n = family.degree();
   const std::vector<AffineCoefficient> form = AffineForm(family);
 
@@ -162,7 +161,6 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
         // A condition that vanishes identically decides its whole piece; the samples see it.
         if (p.is_zero()) return;
         BoundaryCondition what;
-        what.loop = loop;
         what.polynomial = label;
         what.kind = kind;
         what.order = order;

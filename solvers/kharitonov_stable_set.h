@@ -24,12 +24,10 @@ struct KharitonovStableSetResult {
   int pieces = 0;            // pieces of the g0 axis (multiplier sign changes + 1)
 };
 
-// Requires structure kInterval or kAffine (the hull of an affine family). `loop` labels the
-// evidence. Fails with DeadlineExceeded once `deadline` passes or is cancelled (it is handed to
-// the determinants, the root isolation and the sample tests, so the work stops within one of
+// Requires structure kInterval or kAffine (the hull of an affine family). Fails with
+// DeadlineExceeded once `deadline` passes or is cancelled (it is handed to the determinants, the root isolation and the sample tests, so the work stops within one of
 // their steps), InternalError if a library fails. Cost: four Hurwitz determinants per piece
 // (k·d + 1 exact determinant evaluations each) and one root isolation of all conditions.
-StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& family, Loop loop,
-                                                        const Deadline& deadline);
+StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& family, const Deadline& deadline);
 
 }  // namespace dob

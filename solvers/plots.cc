@@ -152,8 +152,8 @@ StatusOr<PlotData> MakePlots(const AnalysisResult& result, const PlotOptions& op
     StatusOr<PreparedMargin> prepared = PrepareMargin(l->family);
     const PreparedMargin* pm = prepared.ok() && !l->never_stable ? &*prepared : nullptr;
     std::optional<double> g_lower;
-    if (l->numeric) {
-      g_lower = l->numeric->g_lower;
+    if (const NumericDetails* numeric = l->found.numeric()) {
+      g_lower = numeric->bound.g_lower;
     } else if (l->g_lower) {
       g_lower = l->g_lower->value.ToDouble();
     }

@@ -8,7 +8,7 @@
 namespace dob {
 
 std::string BoundaryCondition::Describe() const {
-  std::string where = std::string(LoopName(loop)) + " loop, ";
+  std::string where = loop ? std::string(LoopName(*loop)) + " loop, " : std::string();
   const auto corner = [this] {
     std::string text;
     for (const auto& [name, value] : fixed) text += (text.empty() ? "" : ", ") + name + " = " + ToString(value);

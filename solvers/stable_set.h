@@ -27,7 +27,9 @@ struct BoundaryCondition {
     kVertex,      // a vertex of the parameter box
     kEdge,        // the inside of an edge of the box (Edge theorem)
   };
-  Loop loop = Loop::kInner;
+  // The DOb loop whose family this is: set by Analyze (solvers/analyze.h), which analyses two
+  // families and intersects their sets; absent for a family analysed on its own.
+  std::optional<Loop> loop;
   Source source = Source::kKharitonov;
   KharitonovLabel polynomial = KharitonovLabel::kMinusMinus;  // source kKharitonov
   Kind kind = Kind::kHurwitzDeterminant;

@@ -164,8 +164,11 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
     candidates.clear();
     return false;
   };
+  // What ran, in words: above 10 parameters the vertices are skipped (2^m of them).
+  const std::string stages = m == 0 ? "the centre" : m <= 10 ? "the centre and the vertices" : "the centre (the 2^" +
+                                          std::to_string(m) + " vertices skipped above 10 parameters)";
   if (verify()) {
-    out.message = "a destabilising member among the centre and the vertices, verified exactly";
+    out.message = "a destabilising member among " + stages + ", verified exactly";
     return out;
   }
   if (timed_out) return overrun("the worst-case search's exact checks");
@@ -192,7 +195,7 @@ StatusOr<WorstCaseResult> SearchDestabilisingMember(const PolynomialFamily& fami
     if (expired()) return overrun("the worst-case search's NLopt stage");
   }
   out.message = "no destabilising member found after " + std::to_string(out.evaluations) +
-                " numeric evaluations (centre, vertices, NLopt with seed " + std::to_string(options.seed) +
+                " numeric evaluations (" + stages + (m > 0 ? ", then NLopt with seed " + std::to_string(options.seed) : "") +
                 "); the largest real part of a root found is " + std::to_string(out.best_abscissa) +
                 " — evidence, not a proof, of robust stability";
   return out;

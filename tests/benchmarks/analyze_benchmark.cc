@@ -215,7 +215,7 @@ void BM_EdgeScaling(benchmark::State& state) {
   for (auto _ : state) {
     dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(p, options);
     if (!result.ok()) return Fail(state, "Analyze: " + result.status().message());
-    edges = result->outer.edges;
+    edges = std::get<dob::EdgeDetails>(result->outer.found.details).edges;
     benchmark::DoNotOptimize(result);
   }
   state.counters["edges_per_loop"] = edges;
@@ -258,14 +258,14 @@ void NumericExample(benchmark::State& state, const char* name, bool cross_check)
     o.cross_check = cross_check;
   };
   if (!AnalyzeOnce(state, name, tweak, &request, &options, &result)) return;
-  if (!result.numeric_g_lower) return Fail(state, std::string(name) + ": no numeric g_lower");
+  if (!result.numeric || !result.numeric->g_lower) return Fail(state, std::string(name) + ": no numeric g_lower");
   for (auto _ : state) {
     dob::StatusOr<dob::AnalysisResult> r = dob::Analyze(request.problem, options);
     if (!r.ok()) return Fail(state, "Analyze: " + r.status().message());
     benchmark::DoNotOptimize(r);
   }
   state.counters["margin_evaluations"] =
-      static_cast<double>(result.inner.numeric->margin_evaluations + result.outer.numeric->margin_evaluations);
+      static_cast<double>(result.inner.found.numeric()->bound.margin_evaluations + result.outer.found.numeric()->bound.margin_evaluations);
 }
 
 void BM_NumericPaperInterval(benchmark::State& state) { NumericExample(state, "paper-interval.json", false); }

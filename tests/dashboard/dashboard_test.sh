@@ -6,7 +6,9 @@
 #    #g-lower, its 30-digit exact form, the stable set drawn (#stable-set rects), polylines in
 #    #mikhailov, #margin and #z (with the unit square), and #status in state "done".
 # 3. /?run=affine: the Edge-theorem answer 165.18… (DESIGN.md §6).
-# 4. /?request=<bad JSON body>: the problem (title, detail, pointer) is shown in #error.
+# 4. /?request=<the affine example with method kharitonov>: #g-lower and #summary say "not decided"
+#    (never "none"), and the loop notes are listed; /?request=<bad JSON body>: the problem (title,
+#    detail, pointer) is shown in #error.
 # 5. A screenshot (1280×1000, 64 colours via pngquant when present) into OUT_DIR/dashboard.png;
 #    copied to docs/dashboard.png when that is missing or DOB_UPDATE_DOCS=1 (a test run does not
 #    dirty the tree otherwise).
@@ -118,8 +120,18 @@ g=$(text_of "$dom" g-lower)
 [[ "$g" == 165.18170941287* ]] || fail "affine: #g-lower shows '$g', want 165.18170941287…"
 n=$(curves_in "$dom" z); (( n >= 6 )) || fail "affine: $n zero-exclusion curves, want 6"
 
+# Kharitonov on the affine hull finds no bound: the headline says "not decided", never "none".
+hull='{"plant":{"numerator":[[0.2,3],[6,13]],"denominator":[[0.2,8],[3,15],[12,32]]},"nominal":{"numerator":[1,9],"denominator":[1,8,20]},"controller":{"pid":{"kp":10,"ki":30,"kd":0.5}},"method":"kharitonov"}'
+urlencode() { printf '%s' "$1" | sed 's/\[/%5B/g; s/\]/%5D/g; s/{/%7B/g; s/}/%7D/g; s/"/%22/g; s/,/%2C/g; s/:/%3A/g'; }
+dom=$(dump "$base/?request=$(urlencode "$hull")")
+g=$(text_of "$dom" g-lower)
+[[ "$g" == "not decided"* ]] || fail "hull: #g-lower shows '$g', want 'not decided…'"
+summary=$(text_of "$dom" summary)
+[[ "$summary" == "not decided"*'"edge"'* ]] || fail "hull: #summary shows '$summary'"
+grep -q '<li>inner loop: not decided' <<<"$dom" || fail "hull: the loop notes are not listed"
+
 bad='{"plant":{"numerator":[1,9],"denominator":[[8,0.2],[3,15],[12,32]]},"nominal":{"numerator":[1,9],"denominator":[1,8,20]},"controller":{"pid":{"kp":10}}}'
-dom=$(dump "$base/?request=$(printf '%s' "$bad" | sed 's/\[/%5B/g; s/\]/%5D/g; s/{/%7B/g; s/}/%7D/g; s/"/%22/g; s/,/%2C/g; s/:/%3A/g')")
+dom=$(dump "$base/?request=$(urlencode "$bad")")
 err=$(awk '/id="error"/ {inside = 1} inside {print} inside && /^<\/div>/ {exit}' <<<"$dom" | sed 's/<[^>]*>//g' | tr -s ' \n' ' ')
 [[ "$err" == *"Invalid request (400)"* ]] || fail "bad request: #error lacks the title: '$err'"
 [[ "$err" == *"exceeds its maximum"* ]] || fail "bad request: #error lacks the detail: '$err'"

@@ -65,14 +65,14 @@ TEST(FamilyRequestTest, ReadmeExampleDecodesExactly) {
 // "method" and "margin" are optional: "auto" and false unless given.
 TEST(FamilyRequestTest, MethodAndMarginDefaultsAndValues) {
   FamilyRequest plain = MustDecodeRequest(R"({"coefficients": [1, 1]})");
-  EXPECT_EQ(plain.method, FamilyRequestMethod::kAuto);
+  EXPECT_EQ(plain.method, Method::kAuto);
   EXPECT_FALSE(plain.margin);
   FamilyRequest numeric = MustDecodeRequest(R"({"coefficients": [1, 1], "method": "numeric", "margin": true})");
-  EXPECT_EQ(numeric.method, FamilyRequestMethod::kNumeric);
+  EXPECT_EQ(numeric.method, Method::kNumeric);
   EXPECT_TRUE(numeric.margin);
   EXPECT_EQ(numeric.problem.coefficients.size(), 2u);
   FamilyRequest explicit_auto = MustDecodeRequest(R"({"coefficients": [1, 1], "method": "auto", "margin": false})");
-  EXPECT_EQ(explicit_auto.method, FamilyRequestMethod::kAuto);
+  EXPECT_EQ(explicit_auto.method, Method::kAuto);
   EXPECT_FALSE(explicit_auto.margin);
 }
 

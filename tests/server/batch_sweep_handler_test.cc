@@ -236,9 +236,39 @@ TEST(HandleSweep, PointsMatchGLowerResponses) {
     EXPECT_EQ(p["value"], values[i]);
     const std::string request = testing::PaperWith([&](Json& r) { r["controller"]["pid"]["kp"] = Json::parse(values[i]); });
     Json single = Json::parse(HandleGLower(request, ServiceConfig{}).body);
-    for (const char* key : {"g_lower", "g_lower_exact", "stable_set", "exact"}) EXPECT_EQ(p[key], single[key]) << i << " " << key;
+    for (const char* key : {"g_lower", "g_lower_exact", "stable_set", "exact", "conservative", "stable_set_is", "decided"}) {
+      EXPECT_EQ(p[key], single[key]) << i << " " << key;
+    }
+    // What a study needs beside the bound: what limits it and each loop's own bound.
+    ASSERT_EQ(p["limited_by"].size(), single["limited_by"].size()) << i;
+    for (std::size_t c = 0; c < p["limited_by"].size(); ++c) {
+      EXPECT_EQ(p["limited_by"][c]["loop"], single["limited_by"][c]["loop"]);
+      EXPECT_EQ(p["limited_by"][c]["description"], single["limited_by"][c]["description"]);
+    }
+    for (const char* loop : {"inner", "outer"}) {
+      EXPECT_EQ(p["loops"][loop]["g_lower"], single["loops"][loop]["g_lower"]) << i << " " << loop;
+      EXPECT_EQ(p["loops"][loop]["g_lower_exact"], single["loops"][loop]["g_lower_exact"]) << i << " " << loop;
+      EXPECT_EQ(p["loops"][loop]["method"], single["loops"][loop]["method"]) << i << " " << loop;
+    }
     EXPECT_FALSE(p.contains("error"));
   }
+}
+
+// A conservative method's points say so: Kharitonov on the hull of the affine paper example finds
+// no bound, which a point reports as not decided, never as an exact empty set.
+TEST(HandleSweep, ConservativePointsAreUndecided) {
+  const std::string base = Json::parse(testing::ReadExample("paper-affine.json")).dump();
+  Json request = SweepBody(Json{{"path", "/controller/pid/kp"}, {"values", {10}}}, base);
+  request["base"]["method"] = "kharitonov";
+  HttpReply reply = HandleSweep(request.dump(), ServiceConfig{});
+  ASSERT_EQ(reply.status, 200) << reply.body;
+  const Json p = Json::parse(reply.body)["points"][0];
+  EXPECT_TRUE(p["g_lower"].is_null());
+  EXPECT_TRUE(p["conservative"].get<bool>());
+  EXPECT_EQ(p["stable_set_is"], "subset");
+  EXPECT_FALSE(p["decided"].get<bool>());
+  EXPECT_NE(p["undecided_reason"].get<std::string>().find("\"edge\""), std::string::npos);
+  EXPECT_FALSE(p["loops"]["outer"]["decided"].get<bool>());
 }
 
 // A bound of an interval can be swept; a value that makes the interval backwards fails that

@@ -31,8 +31,8 @@ TEST(AnalyzePaperIntervalTest, BothLoopsAgainstClosedForms) {
   ExpectRelNear(r.outer.g_lower->value.ToDouble(), testing::PaperOuterGLower(), 1e-12);   // 25 rad/s in the paper
   ExpectRelNear(r.g_lower->value.ToDouble(), testing::PaperOuterGLower(), 1e-12);
   EXPECT_EQ(r.inner.structure, FamilyStructure::kInterval);
-  EXPECT_TRUE(r.inner.exact);
-  EXPECT_FALSE(r.inner.conservative);
+  EXPECT_TRUE(r.inner.found.exact);
+  EXPECT_FALSE(r.inner.found.conservative);
   // Defining polynomials: 2g² − 31g + 9 (ascending 9, −31, 2) and 1647g³ − 35527g² − 96846g + 1620.
   EXPECT_EQ(r.inner.g_lower->value.defining_polynomial(), Polynomial({9, -31, 2}));
   EXPECT_EQ(r.outer.g_lower->value.defining_polynomial(), Polynomial({1620, -96846, -35527, 1647}));
@@ -41,21 +41,21 @@ TEST(AnalyzePaperIntervalTest, BothLoopsAgainstClosedForms) {
 TEST(AnalyzePaperIntervalTest, StableSetsIncludeTheSmallWindows) {
   AnalysisResult r = AnalyzeOk(testing::PaperProblem());
   // inner: (0, (31−√889)/4) ∪ ((31+√889)/4, ∞)
-  ASSERT_EQ(r.inner.set.intervals.size(), 2u);
-  EXPECT_EQ(Compare(r.inner.set.intervals[0].from.value, AlgebraicNumber(Rational(0))), 0);
-  ExpectRelNear(r.inner.set.intervals[0].to->value.ToDouble(), testing::PaperInnerLow(), 1e-12);
-  EXPECT_FALSE(r.inner.set.intervals[1].to.has_value());
+  ASSERT_EQ(r.inner.found.set.intervals.size(), 2u);
+  EXPECT_EQ(Compare(r.inner.found.set.intervals[0].from.value, AlgebraicNumber(Rational(0))), 0);
+  ExpectRelNear(r.inner.found.set.intervals[0].to->value.ToDouble(), testing::PaperInnerLow(), 1e-12);
+  EXPECT_FALSE(r.inner.found.set.intervals[1].to.has_value());
   // outer: (0, 0.01662625975…) ∪ (24.0173…, ∞)
-  ASSERT_EQ(r.outer.set.intervals.size(), 2u);
-  ExpectRelNear(r.outer.set.intervals[0].to->value.ToDouble(), testing::PaperOuterLow(), 1e-12);
+  ASSERT_EQ(r.outer.found.set.intervals.size(), 2u);
+  ExpectRelNear(r.outer.found.set.intervals[0].to->value.ToDouble(), testing::PaperOuterLow(), 1e-12);
   // The design's set is the intersection: (0, 0.0166…) ∪ (24.0173…, ∞).
   ASSERT_EQ(r.set.intervals.size(), 2u);
   ExpectRelNear(r.set.intervals[0].to->value.ToDouble(), testing::PaperOuterLow(), 1e-12);
   // Membership, exactly, on both sides of each endpoint.
-  EXPECT_TRUE(r.inner.set.Contains(Rational(29, 100)));
-  EXPECT_FALSE(r.inner.set.Contains(MakeRational(30, 100)));
-  EXPECT_FALSE(r.inner.set.Contains(MakeRational(152040, 10000)));
-  EXPECT_TRUE(r.inner.set.Contains(Rational(152041, 10000)));
+  EXPECT_TRUE(r.inner.found.set.Contains(Rational(29, 100)));
+  EXPECT_FALSE(r.inner.found.set.Contains(MakeRational(30, 100)));
+  EXPECT_FALSE(r.inner.found.set.Contains(MakeRational(152040, 10000)));
+  EXPECT_TRUE(r.inner.found.set.Contains(Rational(152041, 10000)));
 }
 
 TEST(AnalyzePaperIntervalTest, EvidenceNamesTheLimitingPolynomial) {
@@ -119,9 +119,9 @@ TEST(AnalyzeHandDerivedTest, FirstOrderPlantHasRationalBounds) {
   EXPECT_EQ(r.inner.g_lower->value.lower(), 2);
   EXPECT_EQ(r.outer.g_lower->value.lower(), 1);
   EXPECT_EQ(r.g_lower->value.lower(), 2);
-  ASSERT_EQ(r.inner.set.intervals.size(), 1u);  // exactly (2, ∞)
-  EXPECT_FALSE(r.inner.set.Contains(2));
-  EXPECT_TRUE(r.inner.set.Contains(Rational(20001, 10000)));
+  ASSERT_EQ(r.inner.found.set.intervals.size(), 1u);  // exactly (2, ∞)
+  EXPECT_FALSE(r.inner.found.set.Contains(2));
+  EXPECT_TRUE(r.inner.found.set.Contains(Rational(20001, 10000)));
   // The binding condition is the s¹ coefficient of the (−−) and (+−)… polynomials: Δ1 = a1 for n = 2.
   EXPECT_EQ(r.inner.g_lower->conditions.front().kind, BoundaryCondition::Kind::kHurwitzDeterminant);
 }
@@ -137,7 +137,7 @@ TEST(AnalyzeHandDerivedTest, PidWithoutIntegralIsPd) {
   AnalysisResult r = AnalyzeOk(p);
   ASSERT_TRUE(r.outer.g_lower);
   EXPECT_EQ(Compare(r.outer.g_lower->value, AlgebraicNumber(Rational(0))), 0);
-  ASSERT_EQ(r.outer.set.intervals.size(), 1u);
+  ASSERT_EQ(r.outer.found.set.intervals.size(), 1u);
   ExpectRelNear(r.g_lower->value.ToDouble(), testing::PaperInnerGLower(), 1e-12);  // the inner loop binds
   // The same controller written unreduced as (0.5 s² + 10 s)/s gives the same answer.
   p.controller = {Polynomial({0, 10, Rational(1, 2)}), Polynomial({0, 1})};
@@ -158,13 +158,18 @@ TEST(AnalyzeHandDerivedTest, UnstableNominalNeedsRequireOuter) {
   p.controller = Controller::Pid(3, 0, 0);
   AnalysisResult both = AnalyzeOk(p);
   EXPECT_FALSE(both.inner.g_lower.has_value());
-  EXPECT_TRUE(both.inner.set.empty());
+  EXPECT_TRUE(both.inner.found.set.empty());
   EXPECT_FALSE(both.g_lower.has_value());  // default require: inner and outer
   ASSERT_FALSE(both.inner.notes.empty());
   EXPECT_NE(both.inner.notes[0].find("require"), std::string::npos) << both.inner.notes[0];
+  // The hint reaches the summary too, where a reader of one line sees it.
+  ASSERT_EQ(both.hints.size(), 1u);
+  EXPECT_NE(both.Summary().find("hint: use \"require\": [\"outer\"]"), std::string::npos) << both.Summary();
+  EXPECT_TRUE(both.decided);  // an exact "no bandwidth works", not an undecided one
   p.require = {Loop::kOuter};
   AnalysisResult outer = AnalyzeOk(p);
   ASSERT_TRUE(outer.g_lower.has_value());
+  EXPECT_TRUE(outer.hints.empty());  // the inner loop is not required: nothing to advise
   EXPECT_EQ(outer.g_lower->value.lower(), 3);
   EXPECT_TRUE(outer.g_lower->value.is_rational());
 }
@@ -176,10 +181,33 @@ TEST(AnalyzeVerdictTest, NonMinimumPhaseNominalNumerator) {
   p.plant.numerator.ascending = {Exact(-9), Exact(1)};
   AnalysisResult r = AnalyzeOk(p);
   EXPECT_FALSE(r.g_lower.has_value());
-  EXPECT_TRUE(r.inner.set.empty());
-  EXPECT_TRUE(r.outer.set.empty());
+  EXPECT_TRUE(r.inner.found.set.empty());
+  EXPECT_TRUE(r.outer.found.set.empty());
   ASSERT_FALSE(r.inner.notes.empty());
   EXPECT_NE(r.inner.notes[0].find("internally unstable"), std::string::npos);
+}
+
+// N = Nn with a root in the closed right half plane: the shared factor every member carries is Nn
+// itself, and the evidence says it is not Hurwitz (s − 2, s² − s + 1, s² + 1, 2s² + s − 1; the
+// last is (2s − 1)(s + 1)). Each verdict: both sets empty.
+TEST(AnalyzeVerdictTest, SharedRightHalfPlaneFactorIsNotHurwitz) {
+  for (const Polynomial& nn : {Polynomial({-2, 1}), Polynomial({1, -1, 1}), Polynomial({1, 0, 1}), Polynomial({-1, 1, 2})}) {
+    DobProblem p = testing::PaperProblem();
+    p.nominal.numerator = nn;
+    p.plant.numerator.ascending.clear();
+    for (int k = 0; k <= nn.degree(); ++k) p.plant.numerator.ascending.push_back(Exact(nn.coefficient(k)));
+    if (nn.degree() == 2) {  // keep the nominal model proper
+      p.nominal.denominator = Polynomial({20, 8, 1, 1});
+      p.plant.denominator.ascending.push_back(Exact(1));
+    }
+    AnalysisResult r = AnalyzeOk(p);
+    for (const LoopAnalysis* l : {&r.inner, &r.outer}) {
+      EXPECT_GE(l->common_factor.degree(), nn.degree()) << nn.ToString("s");
+      EXPECT_FALSE(l->common_factor_hurwitz) << nn.ToString("s") << ", " << LoopName(l->loop) << " loop";
+      EXPECT_TRUE(l->found.set.empty());
+    }
+    EXPECT_FALSE(r.g_lower.has_value());
+  }
 }
 
 // The leading coefficient range [0, 1] touches zero: degree drop, not robustly stable anywhere.
@@ -191,7 +219,7 @@ TEST(AnalyzeVerdictTest, DegreeDrop) {
   p.controller = Controller::Pid(1, 1, 0);
   p.dob.order = 2;
   AnalysisResult r = AnalyzeOk(p, Method::kKharitonov);
-  EXPECT_TRUE(r.inner.set.empty());
+  EXPECT_TRUE(r.inner.found.set.empty());
   EXPECT_FALSE(r.g_lower.has_value());
   bool said = false;
   for (const auto& n : r.inner.notes) said = said || n.find("degree drop") != std::string::npos;
@@ -202,7 +230,7 @@ TEST(AnalyzeVerdictTest, DegreeDrop) {
 // limit, named, not a silent hour of work.
 TEST(AnalyzeStatusTest, AffineUsesEdgeWithinItsLimit) {
   AnalysisResult r = AnalyzeOk(testing::PaperProblem(true));
-  EXPECT_EQ(r.inner.method, Method::kEdge);
+  EXPECT_EQ(r.inner.found.method, Method::kEdge);
   AnalysisOptions options;
   options.limits.max_edge_parameters = 4;
   StatusOr<AnalysisResult> limited = Analyze(testing::PaperProblem(true), options);

@@ -74,10 +74,10 @@ using testing::AnalyzeOk;
 TEST(EdgeStableSetPaperTest, AffineCaseAgainstDefiningPolynomials) {
   AnalysisResult r = AnalyzeOk(testing::PaperProblem(true));
   ASSERT_TRUE(r.inner.g_lower && r.outer.g_lower && r.g_lower);
-  EXPECT_EQ(r.outer.method, Method::kEdge);
-  EXPECT_TRUE(r.outer.exact);
-  EXPECT_FALSE(r.outer.conservative);
-  EXPECT_EQ(r.outer.edges, 80);
+  EXPECT_EQ(r.outer.found.method, Method::kEdge);
+  EXPECT_TRUE(r.outer.found.exact);
+  EXPECT_FALSE(r.outer.found.conservative);
+  EXPECT_EQ(std::get<EdgeDetails>(r.outer.found.details).edges, 80);
   const double outer = testing::Bisect(
       [](long double g) {
         return testing::Horner({397842, -47612693, -2923512497.0L, -10987626990.0L, -9301059900.0L}, g);
@@ -88,10 +88,10 @@ TEST(EdgeStableSetPaperTest, AffineCaseAgainstDefiningPolynomials) {
   EXPECT_NEAR(r.outer.g_lower->value.ToDouble(), outer, 1e-9 * outer);
   EXPECT_NEAR(r.inner.g_lower->value.ToDouble(), inner, 1e-9 * inner);
   EXPECT_NEAR(r.g_lower->value.ToDouble(), outer, 1e-9 * outer);
-  ASSERT_EQ(r.inner.set.intervals.size(), 2u);
+  ASSERT_EQ(r.inner.found.set.intervals.size(), 2u);
   // The small window's end, from ../shared/reference/paper_cases.json (set by another condition).
-  EXPECT_NEAR(r.inner.set.intervals[0].to->value.ToDouble(), 0.1838436959069414, 1e-12);
-  ASSERT_EQ(r.outer.set.intervals.size(), 1u);
+  EXPECT_NEAR(r.inner.found.set.intervals[0].to->value.ToDouble(), 0.1838436959069414, 1e-12);
+  ASSERT_EQ(r.outer.found.set.intervals.size(), 1u);
   EXPECT_EQ(r.outer.g_lower->value.defining_polynomial(),
             Polynomial({Rational(Integer("-9301059900")), Rational(Integer("-10987626990")), Rational(Integer("-2923512497")),
                         -47612693, 397842}));
@@ -116,9 +116,41 @@ TEST(EdgeStableSetPaperTest, BoundsSeparateStableFromUnstableMembers) {
 // the paper (DESIGN.md §6; the printed 925 is not reproduced).
 TEST(EdgeStableSetPaperTest, KharitonovOnTheHullIsConservative) {
   AnalysisResult hull = AnalyzeOk(testing::PaperProblem(true), Method::kKharitonov);
-  EXPECT_TRUE(hull.outer.conservative);
+  EXPECT_TRUE(hull.outer.found.conservative);
   EXPECT_FALSE(hull.outer.g_lower.has_value());
   EXPECT_FALSE(hull.g_lower.has_value());
+}
+
+// ... and so its empty answer decides nothing: "not decided", pointing at the Edge theorem, whose
+// answer for the same problem is 165.18 (reference.h). Never "no bandwidth works".
+TEST(EdgeStableSetPaperTest, TheHullsEmptyAnswerIsUndecided) {
+  AnalysisOptions options;
+  options.method = Method::kKharitonov;
+  options.at_g0 = {Rational(5), Rational(170)};
+  StatusOr<AnalysisResult> hull = Analyze(testing::PaperProblem(true), options);
+  ASSERT_TRUE(hull.ok()) << hull.status().message();
+  EXPECT_FALSE(hull->decided);
+  EXPECT_NE(hull->undecided_reason.find("\"edge\""), std::string::npos) << hull->undecided_reason;
+  EXPECT_EQ(hull->standing(), SetStanding::kSubset);
+  EXPECT_EQ(hull->Summary().rfind("not decided", 0), 0u) << hull->Summary();
+  EXPECT_EQ(hull->Summary().find("no bandwidth"), std::string::npos) << hull->Summary();
+  for (const LoopAnalysis* l : {&hull->inner, &hull->outer}) {
+    EXPECT_FALSE(l->decided);
+    EXPECT_EQ(l->standing(), SetStanding::kSubset);
+  }
+  // g0 = 5 is below the true bound: a vertex shows it, so it is decided (false). g0 = 170 is above
+  // it: truly stable, which the hull cannot show, so it is not decided (never "false").
+  EXPECT_EQ(hull->at_g0[0].robustly_stable, false);
+  EXPECT_TRUE(hull->at_g0[0].outer.witness.has_value());
+  EXPECT_FALSE(hull->at_g0[1].robustly_stable.has_value());
+  EXPECT_FALSE(hull->at_g0[1].outer.robustly_stable.has_value());
+
+  const AnalysisResult edge = AnalyzeOk(testing::PaperProblem(true), Method::kEdge);
+  EXPECT_TRUE(edge.decided);
+  EXPECT_EQ(edge.standing(), SetStanding::kExact);
+  ASSERT_TRUE(edge.g_lower.has_value());
+  EXPECT_NEAR(edge.g_lower->value.ToDouble(), testing::PaperAffineOuterGLower(), 1e-9);
+  EXPECT_EQ(edge.Summary().rfind("g_lower = 165.18", 0), 0u) << edge.Summary();
 }
 
 // p_a = s⁴ + 18s³ + 10s² + 3s + 1 and p_b = s⁴ + s³ + 19s² + s + 10 are both Hurwitz, but their
@@ -139,12 +171,12 @@ TEST(EdgeStableSetTest, StableVerticesUnstableEdge) {
                              MultiPolynomial::Variable(vars, family_variable::kFirstParameter) * Rational(pb[k] - pa[k]));
   }
   ASSERT_EQ(ClassifyStructure(f), FamilyStructure::kAffine);
-  StatusOr<EdgeStableSetResult> r = EdgeStableSet(f, Loop::kInner, Deadline::Never());
+  StatusOr<EdgeStableSetResult> r = EdgeStableSet(f, Deadline::Never());
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_TRUE(r->set.empty());
   // With the parameter box shrunk to the two ends, the family is stable for every g0.
   f.parameters[0].hi = Rational(1, 100);
-  r = EdgeStableSet(f, Loop::kInner, Deadline::Never());
+  r = EdgeStableSet(f, Deadline::Never());
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->set.intervals.size(), 1u);
   EXPECT_FALSE(r->set.intervals[0].to.has_value());
@@ -241,10 +273,10 @@ TEST(EdgeStableSetPropertyTest, AgreesWithSamplingAndWithKharitonov) {
       f.coefficients.push_back(c);
     }
     if (f.coefficients.back().is_zero()) continue;
-    StatusOr<EdgeStableSetResult> edge = EdgeStableSet(f, Loop::kInner, Deadline::Never());
+    StatusOr<EdgeStableSetResult> edge = EdgeStableSet(f, Deadline::Never());
     ASSERT_TRUE(edge.ok()) << edge.status().message();
     if (ClassifyStructure(f) == FamilyStructure::kInterval) {
-      StatusOr<KharitonovStableSetResult> k = KharitonovStableSet(f, Loop::kInner, Deadline::Never());
+      StatusOr<KharitonovStableSetResult> k = KharitonovStableSet(f, Deadline::Never());
       ASSERT_TRUE(k.ok());
       ASSERT_EQ(k->set.intervals.size(), edge->set.intervals.size()) << "trial " << trial;
       for (std::size_t i = 0; i < k->set.intervals.size(); ++i) {
@@ -287,7 +319,7 @@ TEST(EdgeStableSetTest, LeadingCoefficientChangingSignInsideAnEdge) {
   ASSERT_TRUE(IsHurwitz(MemberAt(f, 1, {Rational(0)})));
   ASSERT_TRUE(IsHurwitz(MemberAt(f, 1, {Rational(1)})));
   ASSERT_FALSE(IsHurwitz(MemberAt(f, 1, {Rational(1, 3)})));
-  StatusOr<EdgeStableSetResult> r = EdgeStableSet(f, Loop::kInner, Deadline::Never());
+  StatusOr<EdgeStableSetResult> r = EdgeStableSet(f, Deadline::Never());
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(r->set.empty());
 }
@@ -297,10 +329,10 @@ TEST(EdgeStableSetTest, DegreeZeroFamilyThroughZero) {
   PolynomialFamily f;
   f.parameters.push_back({"q", "", -1, 1});
   f.coefficients = {MultiPolynomial::Variable(f.num_variables(), family_variable::kFirstParameter)};
-  StatusOr<KharitonovStableSetResult> k = KharitonovStableSet(f, Loop::kInner, Deadline::Never());
+  StatusOr<KharitonovStableSetResult> k = KharitonovStableSet(f, Deadline::Never());
   ASSERT_TRUE(k.ok());
   EXPECT_TRUE(k->set.empty());
-  StatusOr<EdgeStableSetResult> e = EdgeStableSet(f, Loop::kInner, Deadline::Never());
+  StatusOr<EdgeStableSetResult> e = EdgeStableSet(f, Deadline::Never());
   ASSERT_TRUE(e.ok());
   EXPECT_TRUE(e->set.empty());
 }
@@ -320,7 +352,7 @@ TEST(EdgeStableSetTest, CancellationStopsTheWorkInsideAnEdge) {
   }
   const PolynomialFamily f = testing::FamilyFrom(descending, {"q"}, {{Rational(-1, 10), Rational(1, 10)}});
   ASSERT_EQ(ClassifyStructure(f), FamilyStructure::kAffine);
-  EXPECT_EQ(EdgeStableSet(f, Loop::kInner, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+  EXPECT_EQ(EdgeStableSet(f, Deadline::In(std::chrono::milliseconds(0))).status().code(),
             StatusCode::kDeadlineExceeded);
   auto cancelled = std::make_shared<std::atomic<bool>>(false);
   std::thread client([cancelled] {
@@ -329,7 +361,7 @@ TEST(EdgeStableSetTest, CancellationStopsTheWorkInsideAnEdge) {
   });
   const auto start = std::chrono::steady_clock::now();
   StatusOr<EdgeStableSetResult> r =
-      EdgeStableSet(f, Loop::kInner, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
+      EdgeStableSet(f, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
   const double ms = testing::MillisecondsSince(start);
   client.join();
   ASSERT_FALSE(r.ok());

@@ -80,7 +80,7 @@ TEST(AnalyzeFamilyTest, QuadraticWithPositiveRangeIsStable) {
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_TRUE(*r.robustly_stable);
   EXPECT_EQ(r.structure, FamilyStructure::kInterval);
-  EXPECT_EQ(r.method, FamilyMethod::kKharitonov);
+  EXPECT_EQ(r.method, Method::kKharitonov);
   EXPECT_TRUE(r.exact);
   EXPECT_TRUE(r.reason.empty());
   EXPECT_FALSE(r.witness.has_value());
@@ -110,7 +110,7 @@ TEST(AnalyzeFamilyTest, IntervalCubicDecidedByTheWorstCornerByHand) {
   FamilyResult stable = AnalyzeOk(Problem({"a3", "a2", "a1", "a0"}, boxes));
   ASSERT_TRUE(stable.robustly_stable.has_value());
   EXPECT_TRUE(*stable.robustly_stable);
-  EXPECT_EQ(stable.method, FamilyMethod::kKharitonov);
+  EXPECT_EQ(stable.method, Method::kKharitonov);
 
   std::vector<Box> wider = boxes;
   wider[3].hi = 7;
@@ -152,7 +152,7 @@ TEST(AnalyzeFamilyTest, LeadingCoefficientChangingSignAlongAnEdgeIsCaught) {
   EXPECT_FALSE(IsHurwitz(at_third));
   FamilyResult r = AnalyzeOk(p);
   EXPECT_EQ(r.structure, FamilyStructure::kAffine);
-  EXPECT_EQ(r.method, FamilyMethod::kEdge);
+  EXPECT_EQ(r.method, Method::kEdge);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_FALSE(*r.robustly_stable);
   EXPECT_EQ(r.reason, "degree drop: the leading coefficient's range [-1/5, 4/5] contains 0");
@@ -171,7 +171,7 @@ TEST(AnalyzeFamilyTest, LeadingCoefficientChangingSignAlongAnEdgeIsCaught) {
 TEST(AnalyzeFamilyTest, AffineFamilyUsesTheEdgeTheorem) {
   FamilyResult r = AnalyzeOk(Problem({"1", "q1 + q2", "q1 - q2 + 2"}, {{"q1", 1, 2}, {"q2", 0, 1}}));
   EXPECT_EQ(r.structure, FamilyStructure::kAffine);
-  EXPECT_EQ(r.method, FamilyMethod::kEdge);
+  EXPECT_EQ(r.method, Method::kEdge);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_TRUE(*r.robustly_stable);
   EXPECT_TRUE(r.exact);
@@ -209,7 +209,7 @@ TEST(AnalyzeFamilyTest, MultilinearFamilyIsDecidedByASearchedMemberNotByVertices
   EXPECT_EQ(r.structure, FamilyStructure::kMultilinear);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_FALSE(*r.robustly_stable);
-  EXPECT_EQ(r.method, FamilyMethod::kNumeric);
+  EXPECT_EQ(r.method, Method::kNumeric);
   EXPECT_TRUE(r.exact);  // the member is verified exactly
   EXPECT_EQ(r.reason.rfind("a destabilising member found by the numeric worst-case search and verified exactly: ", 0), 0u)
       << r.reason;
@@ -243,7 +243,7 @@ TEST(AnalyzeFamilyTest, PolynomialDependenceIsUndecided) {
   EXPECT_EQ(r.structure, FamilyStructure::kPolynomial);
   EXPECT_FALSE(r.robustly_stable.has_value());
   EXPECT_FALSE(r.exact);
-  EXPECT_EQ(r.method, FamilyMethod::kNumeric);
+  EXPECT_EQ(r.method, Method::kNumeric);
   EXPECT_NE(r.reason.find("neither Kharitonov nor the Edge theorem is exact"), std::string::npos);
   EXPECT_EQ(r.reason.rfind("no counterexample found", 0), 0u) << r.reason;
   ASSERT_TRUE(r.search.has_value());
@@ -266,7 +266,7 @@ Rational BarmishRouth(const Rational& epsilon, const Rational& q1, const Rationa
   return MakeRational(1, 2) - epsilon - q1 - q2 + q1 * q1 + q2 * q2;
 }
 
-FamilyResult AnalyzeWith(const FamilyProblem& p, FamilyRequestMethod method, bool margin = false) {
+FamilyResult AnalyzeWith(const FamilyProblem& p, Method method, bool margin = false) {
   FamilyOptions options;
   options.method = method;
   options.margin = margin;
@@ -279,10 +279,10 @@ FamilyResult AnalyzeWith(const FamilyProblem& p, FamilyRequestMethod method, boo
 // member, and it fails Routh by the closed form.
 TEST(FamilySearchTest, MultilinearWitnessIsFoundAndVerified) {
   const FamilyProblem p = Problem(BarmishMultilinear("1/10"), kUnitSquare);
-  for (FamilyRequestMethod method : {FamilyRequestMethod::kNumeric, FamilyRequestMethod::kAuto}) {
+  for (Method method : {Method::kNumeric, Method::kAuto}) {
     FamilyResult r = AnalyzeWith(p, method);
     EXPECT_EQ(r.structure, FamilyStructure::kMultilinear);
-    EXPECT_EQ(r.method, FamilyMethod::kNumeric);
+    EXPECT_EQ(r.method, Method::kNumeric);
     ASSERT_TRUE(r.robustly_stable.has_value());
     EXPECT_FALSE(*r.robustly_stable);
     EXPECT_TRUE(r.exact);
@@ -306,7 +306,7 @@ TEST(FamilySearchTest, MultilinearWitnessIsFoundAndVerified) {
 // positive): robustly stable — yet a search can only say "no counterexample found".
 TEST(FamilySearchTest, StableMultilinearFamilyIsNullWithTheEffort) {
   const FamilyProblem p = Problem(BarmishMultilinear("(-1/10)"), kUnitSquare);
-  FamilyResult r = AnalyzeWith(p, FamilyRequestMethod::kNumeric);
+  FamilyResult r = AnalyzeWith(p, Method::kNumeric);
   EXPECT_FALSE(r.robustly_stable.has_value());
   EXPECT_FALSE(r.exact);
   EXPECT_FALSE(r.witness.has_value());
@@ -322,7 +322,7 @@ TEST(FamilySearchTest, StableMultilinearFamilyIsNullWithTheEffort) {
   EXPECT_EQ(s.seed, 1u);
   EXPECT_FALSE(s.solver.empty());
   // Reproducible, and "auto" answers the same.
-  FamilyResult again = AnalyzeWith(p, FamilyRequestMethod::kAuto);
+  FamilyResult again = AnalyzeWith(p, Method::kAuto);
   ASSERT_TRUE(again.search.has_value());
   EXPECT_EQ(again.search->evaluations, s.evaluations);
   EXPECT_EQ(again.search->best_point, s.best_point);
@@ -332,7 +332,7 @@ TEST(FamilySearchTest, StableMultilinearFamilyIsNullWithTheEffort) {
 // s² + (q² − q + 1/8)s + 1, q ∈ [0, 1]: the s coefficient is 1/8 at both ends and −1/8 at
 // q = 1/2 (by hand); the member the search returns has it ≤ 0.
 TEST(FamilySearchTest, PolynomialDependenceInsideTheBox) {
-  FamilyResult r = AnalyzeWith(Problem({"1", "q^2 - q + 1/8", "1"}, {{"q", 0, 1}}), FamilyRequestMethod::kNumeric);
+  FamilyResult r = AnalyzeWith(Problem({"1", "q^2 - q + 1/8", "1"}, {{"q", 0, 1}}), Method::kNumeric);
   EXPECT_EQ(r.structure, FamilyStructure::kPolynomial);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_FALSE(*r.robustly_stable);
@@ -376,7 +376,7 @@ TEST(FamilySearchTest, FreeValuesSampleTheRange) {
 TEST(FamilySearchTest, FreeParameterIsSearchedAtItsSamples) {
   const std::vector<std::string> descending = BarmishMultilinear("g");
   FamilyResult r = AnalyzeWith(Problem(descending, kUnitSquare, Range{MakeRational(-1, 10), MakeRational(1, 10)}),
-                               FamilyRequestMethod::kNumeric);
+                               Method::kNumeric);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_FALSE(*r.robustly_stable);
   EXPECT_TRUE(r.exact);
@@ -392,7 +392,7 @@ TEST(FamilySearchTest, FreeParameterIsSearchedAtItsSamples) {
   EXPECT_NE(r.reason.find("g = 0"), std::string::npos) << r.reason;
 
   FamilyResult stable = AnalyzeWith(Problem(descending, kUnitSquare, Range{MakeRational(-2, 5), MakeRational(-1, 10)}),
-                                    FamilyRequestMethod::kAuto);
+                                    Method::kAuto);
   EXPECT_FALSE(stable.robustly_stable.has_value());
   EXPECT_FALSE(stable.witness.has_value());
   EXPECT_EQ(stable.reason.rfind("no counterexample found", 0), 0u) << stable.reason;
@@ -408,10 +408,10 @@ TEST(FamilySearchTest, FreeParameterIsSearchedAtItsSamples) {
 // "numeric" on an interval family: the exact verdict stands, the search is a cross-check.
 // s² + q s + 1 is Hurwitz iff q > 0 (by hand).
 TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
-  FamilyResult stable = AnalyzeWith(Problem({"1", "q", "1"}, {{"q", 1, 2}}), FamilyRequestMethod::kNumeric);
+  FamilyResult stable = AnalyzeWith(Problem({"1", "q", "1"}, {{"q", 1, 2}}), Method::kNumeric);
   ASSERT_TRUE(stable.robustly_stable.has_value());
   EXPECT_TRUE(*stable.robustly_stable);
-  EXPECT_EQ(stable.method, FamilyMethod::kKharitonov);
+  EXPECT_EQ(stable.method, Method::kKharitonov);
   EXPECT_TRUE(stable.exact);
   ASSERT_TRUE(stable.search.has_value());
   EXPECT_FALSE(stable.search->found);
@@ -421,7 +421,7 @@ TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
   EXPECT_TRUE(has(stable, "cross-check"));
   EXPECT_FALSE(has(stable, "inconsistency"));
 
-  FamilyResult unstable = AnalyzeWith(Problem({"1", "q", "1"}, {{"q", -1, 1}}), FamilyRequestMethod::kNumeric);
+  FamilyResult unstable = AnalyzeWith(Problem({"1", "q", "1"}, {{"q", -1, 1}}), Method::kNumeric);
   ASSERT_TRUE(unstable.robustly_stable.has_value());
   EXPECT_FALSE(*unstable.robustly_stable);
   ASSERT_TRUE(unstable.witness.has_value());
@@ -432,7 +432,7 @@ TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
 
   // With a free parameter: s² + g s + 1 on [−1, 1] is stable exactly for g > 0; the first
   // sample g = −1 fails, outside the exact set, so no inconsistency either.
-  FamilyResult free = AnalyzeWith(Problem({"1", "g", "1"}, {}, Range{-1, 1}), FamilyRequestMethod::kNumeric);
+  FamilyResult free = AnalyzeWith(Problem({"1", "g", "1"}, {}, Range{-1, 1}), Method::kNumeric);
   ASSERT_EQ(free.stable_set.size(), 1u);
   EXPECT_TRUE(free.has_stable_set());
   ASSERT_TRUE(free.search.has_value());
@@ -441,7 +441,7 @@ TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
   EXPECT_FALSE(has(free, "inconsistency"));
 
   // "auto" on the same interval family runs no search.
-  EXPECT_FALSE(AnalyzeWith(Problem({"1", "q", "1"}, {{"q", 1, 2}}), FamilyRequestMethod::kAuto).search.has_value());
+  EXPECT_FALSE(AnalyzeWith(Problem({"1", "q", "1"}, {{"q", 1, 2}}), Method::kAuto).search.has_value());
 }
 
 // --- robustness margins (FamilyOptions::margin; numeric, solvers/margin.h) ---
@@ -453,7 +453,7 @@ TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
 TEST(FamilyMarginTest, CrossingByHand) {
   FamilyResult r = AnalyzeWith(Problem({"1", "a1", "a0"}, {{"a1", MakeRational(1, 2), MakeRational(3, 2)},
                                                            {"a0", MakeRational(3, 2), MakeRational(5, 2)}}),
-                               FamilyRequestMethod::kAuto, true);
+                               Method::kAuto, true);
   EXPECT_TRUE(r.margin_requested);
   ASSERT_TRUE(r.margin.has_value());
   ASSERT_TRUE(r.margin->value.has_value());
@@ -467,7 +467,7 @@ TEST(FamilyMarginTest, CrossingByHand) {
 
 // s² + s + a0, a0 ∈ [1, 3]: only a0 moves; it reaches 0 at ρ = 2/1 = 2 (a real root at s = 0).
 TEST(FamilyMarginTest, ZeroFrequencyByHand) {
-  FamilyResult r = AnalyzeWith(Problem({"1", "1", "a0"}, {{"a0", 1, 3}}), FamilyRequestMethod::kAuto, true);
+  FamilyResult r = AnalyzeWith(Problem({"1", "1", "a0"}, {{"a0", 1, 3}}), Method::kAuto, true);
   ASSERT_TRUE(r.margin.has_value() && r.margin->value.has_value());
   EXPECT_NEAR(*r.margin->value, 2, 1e-9);
   EXPECT_EQ(r.margin->cause, MarginCause::kZeroFrequency);
@@ -477,7 +477,7 @@ TEST(FamilyMarginTest, ZeroFrequencyByHand) {
 // (1 + q)s + 1, q ∈ [−1/2, 1/2]: the leading coefficient 1 ± ρ/2 reaches 0 at ρ = 2 (ω = ∞).
 TEST(FamilyMarginTest, DegreeDropByHand) {
   FamilyResult r = AnalyzeWith(Problem({"1 + q", "1"}, {{"q", MakeRational(-1, 2), MakeRational(1, 2)}}),
-                               FamilyRequestMethod::kAuto, true);
+                               Method::kAuto, true);
   ASSERT_TRUE(r.margin.has_value() && r.margin->value.has_value());
   EXPECT_NEAR(*r.margin->value, 2, 1e-9);
   EXPECT_EQ(r.margin->cause, MarginCause::kDegreeDrop);
@@ -487,18 +487,18 @@ TEST(FamilyMarginTest, DegreeDropByHand) {
 // s² − s + q: the centre has a negative coefficient: ρ = 0. s² + 2s + 1 has no parameter to
 // scale: unbounded. A multilinear family has no margin (a note), and a free parameter is an error.
 TEST(FamilyMarginTest, NominalUnstableUnboundedUnsupportedAndFree) {
-  FamilyResult bad = AnalyzeWith(Problem({"1", "-1", "q"}, {{"q", 1, 2}}), FamilyRequestMethod::kAuto, true);
+  FamilyResult bad = AnalyzeWith(Problem({"1", "-1", "q"}, {{"q", 1, 2}}), Method::kAuto, true);
   ASSERT_TRUE(bad.margin.has_value() && bad.margin->value.has_value());
   EXPECT_EQ(*bad.margin->value, 0);
   EXPECT_EQ(bad.margin->cause, MarginCause::kNominalUnstable);
 
-  FamilyResult fixed = AnalyzeWith(Problem({"1", "2", "1"}), FamilyRequestMethod::kAuto, true);
+  FamilyResult fixed = AnalyzeWith(Problem({"1", "2", "1"}), Method::kAuto, true);
   ASSERT_TRUE(fixed.margin.has_value());
   EXPECT_FALSE(fixed.margin->value.has_value());
   EXPECT_EQ(fixed.margin->cause, MarginCause::kUnbounded);
 
   FamilyResult multilinear =
-      AnalyzeWith(Problem(BarmishMultilinear("(-1/10)"), kUnitSquare), FamilyRequestMethod::kAuto, true);
+      AnalyzeWith(Problem(BarmishMultilinear("(-1/10)"), kUnitSquare), Method::kAuto, true);
   EXPECT_TRUE(multilinear.margin_requested);
   EXPECT_FALSE(multilinear.margin.has_value());
   EXPECT_TRUE(std::any_of(multilinear.notes.begin(), multilinear.notes.end(), [](const std::string& n) {
@@ -668,7 +668,7 @@ TEST(AnalyzeFamilyFreeTest, IsolatedUnstableValues) {
 // g·c > 1 for every c, so g > 1 (the worst c is 1).
 TEST(AnalyzeFamilyFreeTest, IntervalCoefficientWithAFreeParameter) {
   FamilyResult r = AnalyzeOk(Problem({"1", "g", "c", "1"}, {{"c", 1, 2}}, Range{0, std::nullopt}));
-  EXPECT_EQ(r.method, FamilyMethod::kKharitonov);
+  EXPECT_EQ(r.method, Method::kKharitonov);
   ASSERT_EQ(r.stable_set.size(), 1u);
   EXPECT_TRUE(IsRationalValue(r.stable_set[0].from, 1));
   EXPECT_FALSE(r.stable_set[0].to.has_value());
@@ -678,7 +678,7 @@ TEST(AnalyzeFamilyFreeTest, IntervalCoefficientWithAFreeParameter) {
 // g > −q and g < q + 2 for every q: (−1, 3). On [0, ∞): [0, 3).
 TEST(AnalyzeFamilyFreeTest, AffineFamilyWithAFreeParameter) {
   FamilyResult r = AnalyzeOk(Problem({"1", "q + g", "q - g + 2"}, {{"q", 1, 2}}, kWholeLine));
-  EXPECT_EQ(r.method, FamilyMethod::kEdge);
+  EXPECT_EQ(r.method, Method::kEdge);
   ASSERT_EQ(r.stable_set.size(), 1u);
   EXPECT_TRUE(IsRationalValue(r.stable_set[0].from, -1));
   EXPECT_TRUE(IsRationalValue(r.stable_set[0].to, 3));
@@ -897,7 +897,7 @@ TEST(PublishedFamiliesTest, BarmishSixthOrderIntervalFamilyIsRobustlyStable) {
                              {"c0", MakeRational(9, 20), MakeRational(11, 20)}});
   FamilyResult r = AnalyzeOk(p);
   EXPECT_EQ(r.structure, FamilyStructure::kInterval);
-  EXPECT_EQ(r.method, FamilyMethod::kKharitonov);
+  EXPECT_EQ(r.method, Method::kKharitonov);
   ASSERT_TRUE(r.robustly_stable.has_value());
   EXPECT_TRUE(*r.robustly_stable);
   EXPECT_TRUE(r.exact);
@@ -990,7 +990,7 @@ TEST(PublishedFamiliesTest, PolynomialToolboxAffineExampleMarginIsOneFifth) {
   const std::vector<std::string> descending = {"1 + g*(2*t1 - t2 + 2*t3)", "3 + g*(3*t1 - 3*t2 + t3)",
                                                "3 + g*(3*t1 + t2 + t3)", "3 + g*(t1 - t2 + 2*t3)"};
   FamilyResult r = AnalyzeOk(Problem(descending, {{"t1", -1, 1}, {"t2", -1, 1}, {"t3", -1, 1}}, Range{0, std::nullopt}));
-  EXPECT_EQ(r.method, FamilyMethod::kEdge);
+  EXPECT_EQ(r.method, Method::kEdge);
   ASSERT_EQ(r.stable_set.size(), 1u);
   EXPECT_TRUE(IsRationalValue(r.stable_set[0].from, 0));
   EXPECT_TRUE(IsRationalValue(r.stable_set[0].to, MakeRational(1, 5)));

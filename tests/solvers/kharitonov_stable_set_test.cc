@@ -39,7 +39,7 @@ PolynomialFamily IntervalFamily(const std::vector<Polynomial>& c, const std::vec
 }
 
 KharitonovStableSetResult Solve(const PolynomialFamily& f) {
-  StatusOr<KharitonovStableSetResult> r = KharitonovStableSet(f, Loop::kInner, Deadline::Never());
+  StatusOr<KharitonovStableSetResult> r = KharitonovStableSet(f, Deadline::Never());
   EXPECT_TRUE(r.ok()) << r.status().message();
   return r.ok() ? *r : KharitonovStableSetResult{};
 }
@@ -126,7 +126,7 @@ TEST(KharitonovStableSetTest, DeadlineHoldsInsideTheHurwitzDeterminants) {
   }
   const PolynomialFamily f = IntervalFamily(c, m, boxes);
   const auto start = std::chrono::steady_clock::now();
-  StatusOr<KharitonovStableSetResult> r = KharitonovStableSet(f, Loop::kInner, Deadline::In(std::chrono::milliseconds(100)));
+  StatusOr<KharitonovStableSetResult> r = KharitonovStableSet(f, Deadline::In(std::chrono::milliseconds(100)));
   const double ms = testing::MillisecondsSince(start);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);

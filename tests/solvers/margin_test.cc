@@ -263,18 +263,19 @@ TEST(NumericGLowerTest, RandomDesignsAgreeWithTheExactPath) {
     for (Loop l : {Loop::kInner, Loop::kOuter}) {
       const LoopAnalysis& e = exact->loop(l);
       const LoopAnalysis& n = numeric->loop(l);
-      ASSERT_TRUE(n.numeric.has_value());
-      ASSERT_EQ(e.g_lower.has_value(), n.numeric->g_lower.has_value()) << "trial " << trial;
+      ASSERT_NE(n.found.numeric(), nullptr);
+      const NumericBound& nb = n.found.numeric()->bound;
+      ASSERT_EQ(e.g_lower.has_value(), nb.g_lower.has_value()) << "trial " << trial;
       if (!e.g_lower) continue;
       const double g = e.g_lower->value.ToDouble();
-      EXPECT_NEAR(*n.numeric->g_lower, g, 1e-8 * std::max(g, 1e-6)) << "trial " << trial << " " << LoopName(l);
+      EXPECT_NEAR(*nb.g_lower, g, 1e-8 * std::max(g, 1e-6)) << "trial " << trial << " " << LoopName(l);
       // The whole sets, end by end (ends below the scan's start excepted).
       std::vector<double> exact_ends, numeric_ends;
-      for (const auto& iv : e.set.intervals) {
+      for (const auto& iv : e.found.set.intervals) {
         exact_ends.push_back(iv.from.value.ToDouble());
         if (iv.to) exact_ends.push_back(iv.to->value.ToDouble());
       }
-      for (const auto& iv : n.numeric->stable_set) {
+      for (const auto& iv : nb.stable_set) {
         numeric_ends.push_back(iv.from);
         if (iv.to) numeric_ends.push_back(*iv.to);
       }

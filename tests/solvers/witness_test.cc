@@ -80,10 +80,10 @@ TEST(WitnessTest, AnalyzeReportsAtRequestedBandwidths) {
   StatusOr<AnalysisResult> r = Analyze(testing::PaperProblem(true), options);
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->at_g0.size(), 2u);
-  EXPECT_FALSE(r->at_g0[0].robustly_stable);
-  EXPECT_TRUE(r->at_g0[0].inner.robustly_stable);  // 100 > 58.59
+  EXPECT_EQ(r->at_g0[0].robustly_stable, false);
+  EXPECT_EQ(r->at_g0[0].inner.robustly_stable, true);  // 100 > 58.59
   EXPECT_TRUE(r->at_g0[0].outer.witness.has_value());
-  EXPECT_TRUE(r->at_g0[1].robustly_stable);
+  EXPECT_EQ(r->at_g0[1].robustly_stable, true);
   options.at_g0 = {Rational(-1)};
   EXPECT_EQ(Analyze(testing::PaperProblem(true), options).status().field(), "/at_g0/0");
 }

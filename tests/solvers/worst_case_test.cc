@@ -105,6 +105,21 @@ TEST(WorstCaseTest, DeadlineStopsTheVertexStage) {
   EXPECT_NE(cut.status().message().find("vertices"), std::string::npos) << cut.status().message();
 }
 
+// The message says what ran: with 10 parameters the centre and the 2^10 vertices, with 12 the
+// centre only (the vertices are skipped above 10), then NLopt.
+TEST(WorstCaseTest, MessageSaysWhatRan) {
+  WorstCaseOptions o;
+  o.max_evaluations = 200;
+  StatusOr<WorstCaseResult> ten = SearchDestabilisingMember(StableCubicIn(10), 0, o);
+  ASSERT_TRUE(ten.ok()) << ten.status().message();
+  EXPECT_NE(ten->message.find("the centre and the vertices, then NLopt"), std::string::npos) << ten->message;
+  StatusOr<WorstCaseResult> twelve = SearchDestabilisingMember(StableCubicIn(12), 0, o);
+  ASSERT_TRUE(twelve.ok()) << twelve.status().message();
+  EXPECT_EQ(twelve->message.find("the centre and the vertices"), std::string::npos) << twelve->message;
+  EXPECT_NE(twelve->message.find("vertices skipped above 10 parameters"), std::string::npos) << twelve->message;
+  EXPECT_EQ(twelve->solver.rfind("centre,", 0), 0u) << twelve->solver;
+}
+
 TEST(WorstCaseTest, DeadlineStopsTheOptimiser) {
   const PolynomialFamily f = StableCubicIn(12);
   WorstCaseOptions o;
