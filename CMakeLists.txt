@@ -1,6 +1,7 @@
 # dob-robust: exact robust-stability bounds for disturbance-observer loops.
 # Top level finds packages and adds the modules; each module is one library target
-# (dob::polynomial <- dob::core <- dob::solvers <- dob::proto <- dob::server).
+# (dob::base <- dob::polynomial <- dob::core <- dob::solvers <- dob::proto <- dob::server), each with its
+# public headers in <module>/include/<module>/ and its private ones under <module>/src/.
 cmake_minimum_required(VERSION 3.25)
 project(dob_robust VERSION 0.1.0 LANGUAGES CXX)
 
@@ -21,7 +22,7 @@ option(DOB_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; implies DOB
 
 find_package(PkgConfig REQUIRED)
 find_package(Boost 1.74 REQUIRED)                # header-only: small_vector (polynomial/multi_polynomial.h)
-find_package(CGAL 5.5 REQUIRED)                 # header-only; only polynomial/real_roots.cc includes it
+find_package(CGAL 5.5 REQUIRED)                 # header-only; only polynomial/src/elimination.cc includes it
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
@@ -57,6 +58,7 @@ endif()
 include(cmake/DobHelpers.cmake)
 include(cmake/DobVersion.cmake)  # dob::version: DobVersion() (server/version.h) from project(VERSION)
 
+add_subdirectory(base)
 add_subdirectory(polynomial)
 add_subdirectory(core)
 add_subdirectory(solvers)

@@ -4,7 +4,7 @@
 #   cmake -DPROGRAM=path/to/dob-analyze -DNAME=dob-analyze -DSUMMARY="one line" -DVERSION=0.1.0
 #         -DOUTPUT=dob-analyze.1 -P help2man.cmake
 #
-# The help text is read in man's own layout (server/analyze_main.cc writes it so):
+# The help text is read in man's own layout (server/src/analyze_main.cc writes it so):
 # - a line of capitals at column 0 is a section (.SH), e.g. NAME, SYNOPSIS, OPTIONS;
 # - the section's first line sets its body column; a line left of it is a subsection (.SS);
 # - at the body column, a line starting with an option ("-h, --help", "--max-degree N") or an

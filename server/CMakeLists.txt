@@ -1,14 +1,15 @@
 # dob::server — transport only: handlers, the HTTP server (Boost.Beast/Asio, private to
-# http_server.cc and detail/request_parser.cc), the two binaries.
-add_library(dob_server handlers.cc family_handler.cc config_flags.cc http_server.cc
-            static_handler.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc
+# src/http_server.cc and src/detail/request_parser.cc), the two binaries.
+add_library(dob_server src/handlers.cc src/family_handler.cc src/config_flags.cc src/http_server.cc
+            src/static_handler.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc
             ${CMAKE_CURRENT_BINARY_DIR}/embedded_openapi.cc)
 add_library(dob::server ALIAS dob_server)
+target_include_directories(dob_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dob_server PUBLIC dob::proto PRIVATE Boost::headers Threads::Threads)
 # POST /v1/batch, POST /v1/sweep (ordered worker pool), operations (limits, metrics, CORS), the
 # door (routes and the checks before a body is read) and the request parser.
-target_sources(dob_server PRIVATE batch_handler.cc sweep_handler.cc ordered_runner.cc operations.cc http_routes.cc
-                                  detail/request_parser.cc)
+target_sources(dob_server PRIVATE src/batch_handler.cc src/sweep_handler.cc src/ordered_runner.cc src/operations.cc
+                                  src/http_routes.cc src/detail/request_parser.cc)
 
 # GET / and GET /openapi.json serve files compiled in at build time (dashboard/embed.cmake turns
 # each into a byte array; the dashboard gets the paper examples inlined): no run-time file reads.
@@ -28,7 +29,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_openapi.cc
   DEPENDS ${DOB_EMBED} ${PROJECT_SOURCE_DIR}/proto/schema/openapi.json
   COMMENT "Embedding proto/schema/openapi.json" VERBATIM)
 
-add_executable(dob-server server_main.cc)
+add_executable(dob-server src/server_main.cc)
 target_link_libraries(dob-server PRIVATE dob::server Threads::Threads ${DOB_FAST_MALLOC})
-add_executable(dob-analyze analyze_main.cc)
+add_executable(dob-analyze src/analyze_main.cc)
 target_link_libraries(dob-analyze PRIVATE dob::server ${DOB_FAST_MALLOC})

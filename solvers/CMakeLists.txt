@@ -1,10 +1,18 @@
-# dob::solvers — how answers are found; one entry point Analyze().
-add_library(dob_solvers stable_set.cc stable_set_method.cc g0_sweep.cc kharitonov_stable_set.cc edge_stable_set.cc witness.cc analyze.cc)
+# dob::solvers — how answers are found, by kind:
+#   exact/    the exact stable sets in g0 (Kharitonov, Edge theorem), their evidence, witnesses;
+#   numeric/  margins, Mikhailov curves, the NLopt/Ipopt adapters, the worst-case search, plots;
+#   (top)     the seam (stable_set_method.h) and the orchestrators Analyze() and AnalyzeFamily().
+# Private helpers of the exact path (the shared sweep over critical g0, linear substitution)
+# live in src/detail/.
+add_library(dob_solvers
+  src/exact/stable_set.cc src/exact/kharitonov.cc src/exact/kharitonov_stable_set.cc src/exact/edge_stable_set.cc
+  src/exact/witness.cc src/detail/g0_sweep.cc src/detail/linear_substitution.cc
+  src/numeric/mikhailov.cc src/numeric/curve_sampling.cc src/numeric/margin.cc src/numeric/optimize.cc
+  src/numeric/min_g0.cc src/numeric/worst_case.cc src/numeric/plots.cc
+  src/stable_set_method.cc src/analyze.cc src/family_analysis.cc)
 add_library(dob::solvers ALIAS dob_solvers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt 2.7 REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # its cflags carry -DHAVE_CSTDDEF (DESIGN.md §5)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # its cflags carry -DHAVE_CSTDDEF (docs/ARCHITECTURE.md)
+target_include_directories(dob_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dob_solvers PUBLIC dob::core PRIVATE Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT)
-target_sources(dob_solvers PRIVATE linear_substitution.cc family_analysis.cc)  # POST /v1/family
-# The numeric path (issue 4): Mikhailov sweep, robustness margins, NLopt/Ipopt adapters.
-target_sources(dob_solvers PRIVATE mikhailov.cc curve_sampling.cc margin.cc optimize.cc min_g0.cc worst_case.cc plots.cc)

@@ -13,5 +13,6 @@ if(DOB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# Layering: dependency direction of DESIGN.md §3 and no library headers in public headers.
+# Layering: the dependency direction of docs/ARCHITECTURE.md and no library headers in public headers.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+add_subdirectory(layering_probe)  # the same, by the compiler

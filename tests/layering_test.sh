@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Fails when a module includes a header from a module above it (polynomial ← core ← solvers ←
-# proto ← server), or when a public header (*.h) of a module exposes CGAL, cpp-httplib,
-# Boost.Asio, Boost.Beast or nlohmann::json. Usage: layering_test.sh SOURCE_DIR
+# Fails when a module includes a header from a module above it (base ← polynomial ← core ← solvers
+# ← proto ← server), when a public header (<module>/include/) exposes CGAL, cpp-httplib,
+# Boost.Asio, Boost.Beast or nlohmann::json or a private header, or when a module's CMake target
+# puts the repository root on its include path (which would make every header reachable). The
+# compiler enforces the rest: a module sees only the include/ directories of the modules it links
+# (tests/layering_probe/ proves it). Usage: layering_test.sh SOURCE_DIR
 set -u
 root=${1:-.}
 cd "$root" || exit 2
-order=(polynomial core solvers proto server)
+order=(base polynomial core solvers proto server)
 fail=0
 for i in "${!order[@]}"; do
   mod=${order[$i]}
@@ -21,28 +24,31 @@ for i in "${!order[@]}"; do
   done
 done
 for mod in "${order[@]}"; do
-  # <module>/detail/ holds private implementation headers: exempt here, but see below.
-  hits=$(grep -RnE '#include +[<"](CGAL/|httplib\.h|nlohmann/|boost/asio|boost/beast)' "$mod" --include='*.h' --exclude-dir=detail 2>/dev/null)
+  hits=$(grep -RnE '#include +[<"](CGAL/|httplib\.h|nlohmann/|boost/asio|boost/beast|detail/)' "$mod/include" 2>/dev/null)
   if [ -n "$hits" ]; then
-    echo "layering: a public header of $mod/ includes a backend library header"
+    echo "layering: a public header of $mod/ includes a backend library header or a private one"
+    echo "$hits"
+    fail=1
+  fi
+  hits=$(grep -nE 'target_include_directories\(dob_[a-z]+ .*PROJECT_SOURCE_DIR\}/?( |\))' "$mod/CMakeLists.txt")
+  if [ -n "$hits" ]; then
+    echo "layering: $mod/CMakeLists.txt puts the repository root on the module's include path"
     echo "$hits"
     fail=1
   fi
 done
-# <module>/detail/ is private to the module and its own tests (tests/<module>/, and the fuzz
-# harnesses, which drive the private parts of every module on purpose).
-for mod in "${order[@]}"; do
-  hits=$(grep -RnE '#include +"[a-z]+/detail/' . --include='*.h' --include='*.cc' --exclude-dir='build*' 2>/dev/null |
-         grep -vE "^\./($mod|tests/$mod|tests/fuzz)/.*#include +\"$mod/detail/" | grep -E "\"$mod/detail/")
-  if [ -n "$hits" ]; then
-    echo "layering: $mod/detail/ is private to $mod/"
-    echo "$hits"
-    fail=1
-  fi
-done
-cgal_units=$(grep -RlE '#include +<CGAL/' polynomial core solvers proto server --include='*.cc' | wc -l)
+# Private headers are reached as "detail/..." only from the module's own src/ (and white-box
+# tests, whose CMake names the module with PRIVATE_OF).
+hits=$(grep -RnE '#include +"detail/' base polynomial core solvers proto server --include='*.h' --include='*.cc' |
+       grep -vE '^[a-z]+/src/')
+if [ -n "$hits" ]; then
+  echo "layering: a private header is included outside its module's src/"
+  echo "$hits"
+  fail=1
+fi
+cgal_units=$(grep -RlE '#include +<CGAL/' base polynomial core solvers proto server --include='*.cc' | wc -l)
 if (( cgal_units > 2 )); then
-  echo "layering: $cgal_units translation units include CGAL; keep them few (polynomial/real_roots.cc)"
+  echo "layering: $cgal_units translation units include CGAL; keep them few (polynomial/src/real_roots.cc)"
   fail=1
 fi
 if (( fail == 0 )); then echo "layering: ok"; fi

@@ -11,6 +11,7 @@ add_subdirectory(../load load)
 add_executable(analyze_benchmark analyze_benchmark.cc)
 target_link_libraries(analyze_benchmark PRIVATE dob::server dob_load_corpus benchmark::benchmark ${DOB_FAST_MALLOC})
 target_compile_definitions(analyze_benchmark PRIVATE DOB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(analyze_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_test(NAME analyze_benchmark_smoke COMMAND analyze_benchmark --benchmark_min_time=0.01
          --benchmark_filter=^BM_\(AnalyzePaper|HandlePaper|HandleCorpus|Decode|Encode|Numeric|Plots|Margins|CrossCheck|EdgeScaling/[23]$\))
@@ -20,6 +21,7 @@ set_tests_properties(analyze_benchmark_smoke PROPERTIES TIMEOUT 300)
 # 100/500/2000 ms (README "Limits"); a measurement, run by hand: build/deadline_slack.
 add_executable(deadline_slack deadline_slack.cc)
 target_link_libraries(deadline_slack PRIVATE dob::server ${DOB_FAST_MALLOC})
+target_include_directories(deadline_slack PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The README's `build/deadline_slack` runs (every input once, 20 ms deadlines: a 200 or a 504 each;
 # the figures themselves are docs/performance.md's, measured, never asserted).

@@ -35,7 +35,7 @@
 #include "proto/response.h"
 #include "server/handlers.h"
 #include "solvers/analyze.h"
-#include "solvers/plots.h"
+#include "solvers/numeric/plots.h"
 #include "tests/load/corpus.h"
 
 namespace {

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "polynomial/deadline.h"
+#include "base/deadline.h"
 #include "server/family_handler.h"
 #include "server/handlers.h"
 

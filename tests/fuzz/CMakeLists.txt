@@ -35,8 +35,11 @@ foreach(h IN LISTS DOB_FUZZ_HARNESSES)
     add_test(NAME ${test} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
   endif()
   target_link_libraries(${target} PRIVATE dob::server nlohmann_json::nlohmann_json)
+  # The harnesses drive private parts of the modules on purpose (white-box).
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/server/src
+                                               ${PROJECT_SOURCE_DIR}/proto/src)
   if(h STREQUAL "fuzz_http_bytes")
-    target_link_libraries(${target} PRIVATE Boost::headers)  # Beast: server/detail/request_parser.h
+    target_link_libraries(${target} PRIVATE Boost::headers)  # Beast: server/src/detail/request_parser.h
   endif()
   set_tests_properties(${test} PROPERTIES TIMEOUT 300)
 endforeach()

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "polynomial/status.h"
+#include "base/status.h"
 #include "proto/family_request.h"
 #include "proto/json_reader.h"
 #include "proto/request.h"

@@ -1,11 +1,11 @@
 // libFuzzer harness: the raw bytes a client sends on one connection — one request, several
 // pipelined ones, or garbage — through the server's own parsing and door code, without sockets:
 // detail::RequestParser (Beast's basic_parser with the header byte and field limits,
-// server/detail/request_parser.h), detail::ParseErrorReply, CheckRequestHead (the door,
+// server/src/detail/request_parser.h), detail::ParseErrorReply, CheckRequestHead (the door,
 // server/http_routes.h), OverloadReply, and then the real handlers: HandleHealth, HandleReady,
 // HandleMetrics, HandleDashboard / HandleOpenApi (with the request's If-None-Match),
 // HandleGLower, HandleFamily, HandleSweep, PrepareBatch + AnswerBatchLine. The read loop is
-// Connection::Parse() of server/http_server.cc: one beast::flat_buffer of the server's size
+// Connection::Parse() of server/src/http_server.cc: one beast::flat_buffer of the server's size
 // (max_header_bytes + 64 KiB), a fresh parser per request, put() then consume(), need_more →
 // the next read; a parse error or a refusal that leaves a body unread ends the connection, any
 // other answer lets the next (pipelined) request be parsed from what is left. Why: the transport
@@ -71,7 +71,7 @@
 #include "proto/batch.h"
 #include "proto/response.h"
 #include "server/batch_handler.h"
-#include "server/detail/request_parser.h"
+#include "detail/request_parser.h"
 #include "server/family_handler.h"
 #include "server/handlers.h"
 #include "server/http_routes.h"
@@ -174,7 +174,7 @@ bool SafeHeaderText(std::string_view s) {
   return s.find_first_of(std::string_view("\r\n\0", 3)) == std::string_view::npos;
 }
 
-// The slug of a transport refusal's problem type, by status (proto/response.cc).
+// The slug of a transport refusal's problem type, by status (proto/src/response.cc).
 const char* TransportSlug(int status) {
   switch (status) {
     case 400: return "bad-request";

@@ -28,7 +28,7 @@ const Polynomial kG = Polynomial::X();
 TEST(EliminateKappaTest, QuadraticClosedForms) {
   const Polynomial a = kG + Polynomial::Constant(1), b = kG * kG - Polynomial::Constant(3),
                    c = kG * Rational(2) - Polynomial::Constant(Rational(1, 2));
-  StatusOr<KappaElimination> e = EliminateKappa(BivariatePolynomial({c, b, a}));
+  StatusOr<EliminationOfY> e = EliminateY(BivariatePolynomial({c, b, a}));
   ASSERT_TRUE(e.ok()) << e.status().message();
   EXPECT_TRUE(Proportional(e->resultant, a * (b * b - a * c * Rational(4)))) << e->resultant;
   EXPECT_TRUE(Proportional(e->s1, a)) << e->s1;
@@ -40,7 +40,7 @@ TEST(EliminateKappaTest, QuadraticClosedForms) {
 // remainder of p by ∂p/∂κ = 3κ² + p is (2p/3)κ + q: the double root is −3q/(2p).
 TEST(EliminateKappaTest, DepressedCubicClosedForms) {
   const Polynomial p = kG - Polynomial::Constant(2), q = kG * kG + Polynomial::Constant(1);
-  StatusOr<KappaElimination> e = EliminateKappa(BivariatePolynomial({q, p, Polynomial(), Polynomial::Constant(1)}));
+  StatusOr<EliminationOfY> e = EliminateY(BivariatePolynomial({q, p, Polynomial(), Polynomial::Constant(1)}));
   ASSERT_TRUE(e.ok()) << e.status().message();
   EXPECT_TRUE(Proportional(e->resultant, p * p * p * Rational(4) + q * q * Rational(27))) << e->resultant;
   EXPECT_EQ(e->s0 * (p * Rational(2)), e->s1 * (q * Rational(3)));
@@ -51,26 +51,26 @@ TEST(EliminateKappaTest, DepressedCubicClosedForms) {
 // square-free part is κ − g up to a factor.
 TEST(EliminateKappaTest, RepeatedFactor) {
   const BivariatePolynomial square({kG * kG, kG * Rational(-2), Polynomial::Constant(1)});
-  StatusOr<KappaElimination> e = EliminateKappa(square);
+  StatusOr<EliminationOfY> e = EliminateY(square);
   ASSERT_TRUE(e.ok());
   EXPECT_TRUE(e->resultant.is_zero());
-  StatusOr<BivariatePolynomial> part = SquareFreePartInKappa(square);
+  StatusOr<BivariatePolynomial> part = SquareFreePartInY(square);
   ASSERT_TRUE(part.ok());
-  ASSERT_EQ(part->degree_in_kappa(), 1);
+  ASSERT_EQ(part->degree_in_y(), 1);
   EXPECT_EQ(part->coefficients()[0] * part->coefficients()[1].leading(), -kG * part->coefficients()[1]);
-  EXPECT_EQ(EliminateKappa(BivariatePolynomial({kG, kG})).status().code(), StatusCode::kInternal);  // κ-degree 1
+  EXPECT_EQ(EliminateY(BivariatePolynomial({kG, kG})).status().code(), StatusCode::kInternal);  // κ-degree 1
 }
 
 // Interpolation through κ = 0, 1, 2 recovers g·κ² + κ + 1; the content of (g + 1)·(κ + g) is g + 1.
 TEST(BivariateTest, InterpolationAndContent) {
   const BivariatePolynomial p({Polynomial::Constant(1), Polynomial::Constant(1), kG});
   std::vector<Polynomial> values;
-  for (int k = 0; k < 3; ++k) values.push_back(p.AtKappa(Rational(k)));
-  StatusOr<BivariatePolynomial> back = BivariatePolynomial::InterpolateInKappa(values);
+  for (int k = 0; k < 3; ++k) values.push_back(p.AtY(Rational(k)));
+  StatusOr<BivariatePolynomial> back = BivariatePolynomial::InterpolateInY(values);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(*back, p);
   const Polynomial f = kG + Polynomial::Constant(1);
-  StatusOr<ContentAndPrimitivePart> split = ContentAndPrimitivePartInKappa(BivariatePolynomial({f * kG, f}));
+  StatusOr<ContentAndPrimitivePart> split = ContentAndPrimitivePartInY(BivariatePolynomial({f * kG, f}));
   ASSERT_TRUE(split.ok());
   EXPECT_EQ(split->content, f);
   EXPECT_EQ(split->primitive, BivariatePolynomial({kG, Polynomial::Constant(1)}));
@@ -94,7 +94,7 @@ BivariatePolynomial Dense() {
 TEST(EliminateKappaTest, StopsAtTheDeadline) {
   const BivariatePolynomial p = Dense();
   auto start = std::chrono::steady_clock::now();
-  StatusOr<KappaElimination> e = EliminateKappa(p, Deadline::In(std::chrono::milliseconds(50)));
+  StatusOr<EliminationOfY> e = EliminateY(p, Deadline::In(std::chrono::milliseconds(50)));
   EXPECT_EQ(e.status().code(), StatusCode::kDeadlineExceeded);
   EXPECT_LT(testing::MillisecondsSince(start), 50.0 + static_cast<double>(testing::kDeadlineSlack.count()));
 
@@ -104,7 +104,7 @@ TEST(EliminateKappaTest, StopsAtTheDeadline) {
     cancelled->store(true);
   });
   start = std::chrono::steady_clock::now();
-  e = EliminateKappa(p, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
+  e = EliminateY(p, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), cancelled));
   const double ms = testing::MillisecondsSince(start);
   client.join();
   EXPECT_EQ(e.status().code(), StatusCode::kDeadlineExceeded);
@@ -116,10 +116,10 @@ TEST(EliminateKappaTest, StopsAtTheDeadline) {
 TEST(BivariateTest, PassedDeadline) {
   const Deadline passed = Deadline::In(std::chrono::milliseconds(0));
   const BivariatePolynomial p({Polynomial::Constant(1), kG, Polynomial::Constant(1)});
-  EXPECT_EQ(EliminateKappa(p, passed).status().code(), StatusCode::kDeadlineExceeded);
-  EXPECT_EQ(SquareFreePartInKappa(p, passed).status().code(), StatusCode::kDeadlineExceeded);
-  EXPECT_EQ(ContentAndPrimitivePartInKappa(p, passed).status().code(), StatusCode::kDeadlineExceeded);
-  EXPECT_EQ(BivariatePolynomial::InterpolateInKappa({kG, kG, kG}, passed).status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(EliminateY(p, passed).status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(SquareFreePartInY(p, passed).status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(ContentAndPrimitivePartInY(p, passed).status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(BivariatePolynomial::InterpolateInY({kG, kG, kG}, passed).status().code(), StatusCode::kDeadlineExceeded);
 }
 
 }  // namespace

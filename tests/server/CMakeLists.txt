@@ -2,11 +2,11 @@
 dob_add_test(server_handlers_test SOURCES handlers_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
 dob_add_test(server_http_test SOURCES http_test.cc
              LIBS dob::server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
-# The door (server/http_routes.h) and the request parser (server/detail/request_parser.h)
-# without sockets; the HTTP layer against slow, idle, malicious and departing clients over
-# 127.0.0.1 (server/http_server.h).
+# The door (server/http_routes.h) and the request parser (server/src/detail/request_parser.h,
+# white-box) without sockets; the HTTP layer against slow, idle, malicious and departing clients
+# over 127.0.0.1 (server/http_server.h).
 dob_add_test(server_http_routes_test SOURCES http_routes_test.cc request_parser_test.cc
-             LIBS dob::server Boost::headers nlohmann_json::nlohmann_json)
+             LIBS dob::server Boost::headers nlohmann_json::nlohmann_json PRIVATE_OF server)
 dob_add_test(server_http_robustness_test SOURCES http_robustness_test.cc
              LIBS dob::server nlohmann_json::nlohmann_json Threads::Threads)
 

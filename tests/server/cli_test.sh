@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of dob-analyze (DESIGN.md §4, server/analyze_main.cc): the response JSON on stdout
+# CLI contract of dob-analyze (DESIGN.md §4, server/src/analyze_main.cc): the response JSON on stdout
 # and exit 0 on an answer; the problem JSON on stdout, one "dob-analyze: DETAIL (at POINTER)"
 # line on stderr and exit 2 on invalid input or bad usage, 3 on a limit, 1 when stdout cannot be
 # written; input read only up to its limit; --help in man's layout, --version.

@@ -1,6 +1,6 @@
-// Tests of server/detail/request_parser.h without sockets: the head kept, the header limits
+// Tests of server/src/detail/request_parser.h without sockets: the head kept, the header limits
 // however the bytes arrive, absolute-form targets, and the replies to parse errors.
-#include "server/detail/request_parser.h"
+#include "detail/request_parser.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // Tests of server/static_handler.h without sockets, and of the OpenAPI document against the code:
 // - the dashboard is one self-contained page (no external resource), small, with the ids the
 //   headless test reads, and the paper examples inlined at build time;
-// - proto/schema/openapi.json describes exactly the routes server/http_server.cc registers, its
+// - proto/schema/openapi.json describes exactly the routes server/src/http_server.cc registers, its
 //   request schemas name exactly the fields the decoders accept (the OnlyKnownMembers lists in
-//   proto/request.cc and proto/family_request.cc, and the decoders' own verdicts), the examples
+//   proto/src/request.cc and proto/src/family_request.cc, and the decoders' own verdicts), the examples
 //   validate against them, and real handler answers (paper cases with plots, margins, at_g0,
 //   cross-checks, numeric and conservative results, families, problems) validate against the
 //   response schemas — strictly: a field the encoder writes that the document does not declare
-//   fails here, so the document cannot fall behind proto/response.cc.
+//   fails here, so the document cannot fall behind proto/src/response.cc.
 // The JSON Schema subset checked (validator below): $ref, type, enum, const, properties,
 // required, additionalProperties, propertyNames, items, prefixItems, minItems, maxItems,
 // uniqueItems, minimum, maximum, pattern, oneOf, anyOf.
@@ -352,9 +352,9 @@ void ExpectSameMembers(const std::string& decoder, const std::string& schema) {
   }
 }
 
-TEST(OpenApiRequests, GLowerMembersAreTheDecodersMembers) { ExpectSameMembers("proto/request.cc", "GLowerRequest"); }
-TEST(OpenApiRequests, FamilyMembersAreTheDecodersMembers) { ExpectSameMembers("proto/family_request.cc", "FamilyRequest"); }
-TEST(OpenApiRequests, SweepMembersAreTheDecodersMembers) { ExpectSameMembers("proto/sweep.cc", "SweepRequest"); }
+TEST(OpenApiRequests, GLowerMembersAreTheDecodersMembers) { ExpectSameMembers("proto/src/request.cc", "GLowerRequest"); }
+TEST(OpenApiRequests, FamilyMembersAreTheDecodersMembers) { ExpectSameMembers("proto/src/family_request.cc", "FamilyRequest"); }
+TEST(OpenApiRequests, SweepMembersAreTheDecodersMembers) { ExpectSameMembers("proto/src/sweep.cc", "SweepRequest"); }
 
 // The decoders' own verdicts: every top-level property the schema declares is accepted (a
 // valid value is not rejected as an unknown field), and a name it does not declare is.

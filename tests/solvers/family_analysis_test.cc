@@ -16,33 +16,13 @@
 #include "polynomial/expression.h"
 #include "polynomial/hurwitz.h"
 #include "polynomial/real_roots.h"
+#include "tests/core/family_problems.h"
 
 namespace dob {
 namespace {
 
-struct Box {
-  std::string name;
-  Rational lo, hi;
-};
-
-// A problem from descending coefficient expressions in the parameters and, when `free` is
-// given, in the free parameter "g" with range [min, max] (nullopt = unbounded).
-FamilyProblem Problem(const std::vector<std::string>& descending, const std::vector<Box>& boxes = {},
-                      std::optional<std::pair<std::optional<Rational>, std::optional<Rational>>> free = std::nullopt) {
-  FamilyProblem p;
-  std::vector<std::string> names = {"s", "g"};
-  for (const auto& b : boxes) {
-    p.parameters.push_back({b.name, "/parameters/" + b.name, b.lo, b.hi});
-    names.push_back(b.name);
-  }
-  if (free) p.free = FreeParameter{"g", free->first, free->second};
-  for (auto it = descending.rbegin(); it != descending.rend(); ++it) {
-    StatusOr<MultiPolynomial> c = ParseExpression(*it, names);
-    EXPECT_TRUE(c.ok()) << *it << ": " << c.status().message();
-    p.coefficients.push_back(c.ok() ? *c : MultiPolynomial(static_cast<int>(names.size())));
-  }
-  return p;
-}
+using testing::Box;
+using testing::Problem;
 
 using Range = std::pair<std::optional<Rational>, std::optional<Rational>>;
 const Range kWholeLine{std::nullopt, std::nullopt};
@@ -444,7 +424,7 @@ TEST(FamilySearchTest, NumericOnAnIntervalFamilyIsACrossCheck) {
   EXPECT_FALSE(AnalyzeWith(Problem({"1", "q", "1"}, {{"q", 1, 2}}), Method::kAuto).search.has_value());
 }
 
-// --- robustness margins (FamilyOptions::margin; numeric, solvers/margin.h) ---
+// --- robustness margins (FamilyOptions::margin; numeric, solvers/numeric/margin.h) ---
 
 // s² + a1 s + a0 is Hurwitz iff a1 > 0 and a0 > 0. With a1 ∈ [1/2, 3/2], a0 ∈ [3/2, 5/2]
 // (centre 1, 2; half-widths 1/2, 1/2) scaling by ρ keeps a1 > 0 while ρ < 2 and a0 > 0 while
@@ -842,7 +822,7 @@ bool RouthHurwitz(std::vector<Rational> ascending) {
 }
 
 // The four Kharitonov polynomials of ascending bounds lo/hi (patterns on a_0, a_1, a_2, a_3, …
-// repeating: −−++, ++−−, −++−, +−−+), written out here independently of core/kharitonov.
+// repeating: −−++, ++−−, −++−, +−−+), written out here independently of solvers/exact/kharitonov.h.
 std::vector<std::vector<Rational>> KharitonovByHand(const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
   const char* patterns[] = {"llhh", "hhll", "lhhl", "hllh"};
   std::vector<std::vector<Rational>> out;

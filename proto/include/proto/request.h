@@ -1,0 +1,44 @@
+// Decoder of the v1 request (DESIGN.md §4): JSON text → DobProblem + AnalysisOptions, exactly.
+//
+// Coefficients are in DESCENDING powers of s on the wire (as MATLAB's tf writes them) and are
+// turned into the ascending core types here. Each coefficient is a number, a string ("1/5",
+// "0.2", "-3e-2") or a two-element [min, max] interval; numbers are read exactly as written.
+// Unknown fields are rejected by name; every error carries the JSON pointer of the field.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "proto/json_reader.h"
+#include "solvers/analyze.h"
+
+namespace dob {
+
+struct GLowerRequest {
+  DobProblem problem;
+  Method method = Method::kAuto;
+  std::vector<Rational> at_g0;  // bandwidths to check, each with a witness when not stable
+  std::vector<Rational> margins_g0;  // "margins": {"g0": [...]}: bandwidths for robustness margins
+  bool cross_check = false;          // "cross_check": true: numeric g_lower by Brent, NLopt and Ipopt
+  std::optional<int> plots;          // "plots": true (default budget) or {"points": N}: the point budget
+};
+
+struct DecodeLimits {
+  JsonLimits json;
+  RationalParseLimits number;
+};
+
+// Decodes a POST /v1/g-lower body. InvalidArgument/LimitExceeded with the field's pointer on
+// bad input; never throws. Semantic checks that need the whole problem (coprime nominal model,
+// degree limit, ...) are left to Analyze(), which reports them with pointers too. `deadline`
+// (the request's, base/deadline.h) is looked at before parsing and before every
+// coefficient and bandwidth (a number may have 10,000 digits): DeadlineExceeded once it passed.
+// Cost linear in the body (ParseJson) plus the numbers' conversion.
+StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
+
+// The same from an already parsed document.
+StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits = {},
+                                            const Deadline& deadline = Deadline::Never());
+
+}  // namespace dob

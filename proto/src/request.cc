@@ -1,0 +1,282 @@
+#include "proto/request.h"
+
+#include "detail/json_fields.h"
+
+#include <algorithm>
+#include <initializer_list>
+#include <utility>
+
+namespace dob {
+namespace {
+
+StatusOr<CoefficientRange> DecodeCoefficient(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits) {
+  if (n.kind == JsonNode::Kind::kArray) {
+    if (n.items.size() != 2) {
+      return InvalidArgument("an interval is [min, max] with exactly two entries, got " +
+                                 std::to_string(n.items.size()),
+                             pointer);
+    }
+    DOB_ASSIGN_OR_RETURN(Rational lo, DecodeNumber(n.items[0], pointer + "/0", limits.number));
+    DOB_ASSIGN_OR_RETURN(Rational hi, DecodeNumber(n.items[1], pointer + "/1", limits.number));
+    if (lo > hi) {
+      return InvalidArgument("interval minimum " + ToString(lo) + " exceeds its maximum " + ToString(hi), pointer);
+    }
+    return CoefficientRange{std::move(lo), std::move(hi)};
+  }
+  DOB_ASSIGN_OR_RETURN(Rational v, DecodeNumber(n, pointer, limits.number));
+  Rational copy = v;
+  return CoefficientRange{std::move(v), std::move(copy)};
+}
+
+constexpr const char* kStage = "the decoding of the request";
+
+// A descending coefficient list → ascending ranges. The deadline is looked at per coefficient
+// (a number may have 10,000 digits).
+StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const std::string& pointer,
+                                                        const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, pointer,
+                                  "an array of coefficients in descending powers of s"));
+  if (n.items.empty()) return InvalidArgument("the coefficient list is empty", pointer);
+  UncertainPolynomial u;
+  // Each coefficient goes straight to its ascending place (errors still in document order):
+  // Rational's move is not noexcept, so a growing vector or std::reverse would copy them all.
+  const std::size_t size = n.items.size();
+  u.ascending.resize(size);
+  for (std::size_t i = 0; i < size; ++i) {
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
+    DOB_ASSIGN_OR_RETURN(CoefficientRange c, DecodeCoefficient(n.items[i], pointer + "/" + std::to_string(i), limits));
+    CoefficientRange& place = u.ascending[size - 1 - i];
+    place.lo = std::move(c.lo);  // move assignment swaps: no allocation
+    place.hi = std::move(c.hi);
+  }
+  return u;
+}
+
+// An exact polynomial (no intervals), with a non-zero leading coefficient.
+StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
+                                           const char* why_exact, const Deadline& deadline) {
+  DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits, deadline));
+  std::vector<Rational> a;
+  a.reserve(u.ascending.size());
+  for (int k = 0; k <= u.degree(); ++k) {
+    CoefficientRange& c = u.ascending[static_cast<std::size_t>(k)];
+    if (!c.is_exact()) {
+      return InvalidArgument(std::string("an interval is not allowed here: ") + why_exact,
+                             pointer + "/" + std::to_string(u.degree() - k));
+    }
+    a.push_back(std::move(c.lo));
+  }
+  const bool leading_zero = a.back() == 0;
+  Polynomial p(std::move(a));
+  if (p.is_zero()) return InvalidArgument("the polynomial is zero", pointer);
+  if (leading_zero) {
+    return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
+                           pointer + "/0");
+  }
+  return p;
+}
+
+StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/plant", "an object {\"numerator\", \"denominator\"}"));
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/plant", {"numerator", "denominator"}));
+  Plant plant;
+  DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/plant", "numerator"));
+  DOB_ASSIGN_OR_RETURN(plant.numerator, DecodeUncertainPolynomial(*num, "/plant/numerator", limits, deadline));
+  DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/plant", "denominator"));
+  DOB_ASSIGN_OR_RETURN(plant.denominator, DecodeUncertainPolynomial(*den, "/plant/denominator", limits, deadline));
+  return plant;
+}
+
+StatusOr<NominalModel> DecodeNominal(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/nominal", "an object {\"numerator\", \"denominator\"}"));
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/nominal", {"numerator", "denominator"}));
+  const char* why = "the nominal model Gn is what the DOb inverts, so it must be exact";
+  NominalModel nominal;
+  DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/nominal", "numerator"));
+  DOB_ASSIGN_OR_RETURN(nominal.numerator, DecodeExactPolynomial(*num, "/nominal/numerator", limits, why, deadline));
+  DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/nominal", "denominator"));
+  DOB_ASSIGN_OR_RETURN(nominal.denominator, DecodeExactPolynomial(*den, "/nominal/denominator", limits, why, deadline));
+  return nominal;
+}
+
+StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/controller",
+                                  "an object {\"pid\": {...}} or {\"numerator\", \"denominator\"}"));
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/controller", {"pid", "numerator", "denominator"}));
+  const JsonNode* pid = n.Find("pid");
+  if (pid != nullptr) {
+    if (n.members.size() != 1) {
+      return InvalidArgument("give either \"pid\" or \"numerator\"/\"denominator\", not both", "/controller");
+    }
+    DOB_RETURN_IF_ERROR(RequireKind(*pid, JsonNode::Kind::kObject, "/controller/pid", "an object {\"kp\", \"ki\", \"kd\"}"));
+    DOB_RETURN_IF_ERROR(OnlyKnownMembers(*pid, "/controller/pid", {"kp", "ki", "kd"}));
+    Rational gains[3];
+    const char* names[3] = {"kp", "ki", "kd"};
+    for (int i = 0; i < 3; ++i) {
+      const JsonNode* g = pid->Find(names[i]);
+      if (g == nullptr) continue;  // a missing gain is 0
+      const std::string pointer = std::string("/controller/pid/") + names[i];
+      if (g->kind == JsonNode::Kind::kArray) {
+        return InvalidArgument("controller gains are exact: an interval is not allowed", pointer);
+      }
+      DOB_ASSIGN_OR_RETURN(gains[i], DecodeNumber(*g, pointer, limits.number));
+    }
+    return Controller::Pid(gains[0], gains[1], gains[2]);
+  }
+  const char* why = "the controller is designed, not uncertain";
+  Controller c;
+  DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/controller", "numerator"));
+  DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/controller", "denominator"));
+  {
+    // The numerator may be zero only in the degenerate sense of "no controller": reject it clearly.
+    DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why, deadline));
+  }
+  StatusOr<Polynomial> d = DecodeExactPolynomial(*den, "/controller/denominator", limits, why, deadline);
+  if (!d.ok()) {
+    if (d.status().message() == "the polynomial is zero") {
+      return InvalidArgument("the controller denominator is zero: C(s) would be undefined", "/controller/denominator");
+    }
+    return d.status();
+  }
+  c.denominator = std::move(d).value();
+  return c;
+}
+
+StatusOr<DobFilter> DecodeDob(const JsonNode& n, const DecodeLimits& limits) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kObject, "/dob", "an object {\"order\": n, \"denominator\": [...]}"));
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/dob", {"order", "denominator"}));
+  DobFilter dob;
+  if (const JsonNode* den = n.Find("denominator")) {
+    DOB_RETURN_IF_ERROR(RequireKind(*den, JsonNode::Kind::kArray, "/dob/denominator",
+                                    "an array [c_{n−1}, …, c_1] of exact numbers"));
+    for (std::size_t i = 0; i < den->items.size(); ++i) {
+      const std::string pointer = "/dob/denominator/" + std::to_string(i);
+      if (den->items[i].kind == JsonNode::Kind::kArray) {
+        return InvalidArgument("the DOb filter is designed, not uncertain: an interval is not allowed", pointer);
+      }
+      DOB_ASSIGN_OR_RETURN(Rational c, DecodeNumber(den->items[i], pointer, limits.number));
+      dob.denominator.push_back(c);
+    }
+  }
+  const JsonNode* order = n.Find("order");
+  if (order == nullptr) {
+    if (!dob.denominator.empty()) dob.order = static_cast<int>(dob.denominator.size()) + 1;
+    return dob;
+  }
+  const std::string allowed = "the DOb order is a positive integer (1 for Q = g0/(s+g0))";
+  if (order->kind != JsonNode::Kind::kNumber) return InvalidArgument(allowed + ", got " + Kind(*order), "/dob/order");
+  StatusOr<Rational> q = ParseRational(order->text);
+  if (!q.ok() || q->get_den() != 1 || *q < 1 || *q > 1000) {
+    return InvalidArgument(allowed + ", got " + order->text, "/dob/order");
+  }
+  dob.order = static_cast<int>(q->get_num().get_si());
+  return dob;
+}
+
+StatusOr<Method> DecodeMethod(const JsonNode& n) {
+  const std::string allowed = "allowed: \"auto\", \"kharitonov\", \"edge\", \"numeric\"";
+  if (n.kind != JsonNode::Kind::kString) return InvalidArgument("expected a string; " + allowed, "/method");
+  for (Method m : {Method::kAuto, Method::kKharitonov, Method::kEdge, Method::kNumeric}) {
+    if (n.text == MethodName(m)) return m;
+  }
+  return InvalidArgument("unknown method \"" + n.text + "\"; " + allowed, "/method");
+}
+
+// "plots": true / false, or {"points": N} with 8 ≤ N ≤ 2000 (PlotOptions' limits); nullopt = no plots.
+StatusOr<std::optional<int>> DecodePlots(const JsonNode& n, const DecodeLimits& limits) {
+  constexpr int kDefaultBudget = 160;
+  if (n.kind == JsonNode::Kind::kBool) return n.boolean ? std::optional<int>(kDefaultBudget) : std::nullopt;
+  if (n.kind != JsonNode::Kind::kObject) {
+    return InvalidArgument("expected true, false or {\"points\": N}", "/plots");
+  }
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, "/plots", {"points"}));
+  const JsonNode* points = n.Find("points");
+  if (!points) return std::optional<int>(kDefaultBudget);
+  DOB_ASSIGN_OR_RETURN(Rational v, DecodeNumber(*points, "/plots/points", limits.number));
+  if (v.get_den() != 1 || v < 8 || v > 2000) {
+    return InvalidArgument("the point budget is a whole number from 8 to 2000 (points per curve)", "/plots/points");
+  }
+  return std::optional<int>(static_cast<int>(v.get_num().get_si()));
+}
+
+// An array of at most 100 bandwidths g0 > 0 (exact numbers).
+StatusOr<std::vector<Rational>> DecodeBandwidths(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
+                                                 const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, pointer, "an array of bandwidths g0 > 0"));
+  if (n.items.size() > 100) return LimitExceeded("at most 100 bandwidths in " + pointer.substr(1), pointer);
+  std::vector<Rational> out;
+  for (std::size_t i = 0; i < n.items.size(); ++i) {
+    const std::string item = pointer + "/" + std::to_string(i);
+    DOB_RETURN_IF_ERROR(deadline.Check(kStage));
+    DOB_ASSIGN_OR_RETURN(Rational g0, DecodeNumber(n.items[i], item, limits.number));
+    if (g0 <= 0) return InvalidArgument("a bandwidth g0 must be positive", item);
+    out.push_back(g0);
+  }
+  return out;
+}
+
+StatusOr<std::vector<Loop>> DecodeRequire(const JsonNode& n) {
+  DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, "/require", "an array of loop names"));
+  if (n.items.empty()) return InvalidArgument("name at least one loop: \"inner\", \"outer\"", "/require");
+  std::vector<Loop> loops;
+  for (std::size_t i = 0; i < n.items.size(); ++i) {
+    const JsonNode& item = n.items[i];
+    const std::string pointer = "/require/" + std::to_string(i);
+    if (item.kind != JsonNode::Kind::kString || (item.text != "inner" && item.text != "outer")) {
+      return InvalidArgument("a loop is \"inner\" or \"outer\"", pointer);
+    }
+    Loop l = item.text == "inner" ? Loop::kInner : Loop::kOuter;
+    if (std::find(loops.begin(), loops.end(), l) != loops.end()) return InvalidArgument("loop named twice", pointer);
+    loops.push_back(l);
+  }
+  return loops;
+}
+
+}  // namespace
+
+StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
+  DOB_RETURN_IF_ERROR(RequireKind(root, JsonNode::Kind::kObject, "", "a JSON object"));
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"plant", "nominal", "controller", "dob", "method", "require", "at_g0", "margins", "cross_check", "plots"}));
+  GLowerRequest r;
+  DOB_ASSIGN_OR_RETURN(const JsonNode* plant, RequiredMember(root, "", "plant"));
+  DOB_ASSIGN_OR_RETURN(r.problem.plant, DecodePlant(*plant, limits, deadline));
+  DOB_ASSIGN_OR_RETURN(const JsonNode* nominal, RequiredMember(root, "", "nominal"));
+  DOB_ASSIGN_OR_RETURN(r.problem.nominal, DecodeNominal(*nominal, limits, deadline));
+  DOB_ASSIGN_OR_RETURN(const JsonNode* controller, RequiredMember(root, "", "controller"));
+  DOB_ASSIGN_OR_RETURN(r.problem.controller, DecodeController(*controller, limits, deadline));
+  if (const JsonNode* dob = root.Find("dob")) {
+    DOB_ASSIGN_OR_RETURN(r.problem.dob, DecodeDob(*dob, limits));
+  }
+  if (const JsonNode* method = root.Find("method")) {
+    DOB_ASSIGN_OR_RETURN(r.method, DecodeMethod(*method));
+  }
+  if (const JsonNode* require = root.Find("require")) {
+    DOB_ASSIGN_OR_RETURN(r.problem.require, DecodeRequire(*require));
+  }
+  if (const JsonNode* at = root.Find("at_g0")) {
+    DOB_ASSIGN_OR_RETURN(r.at_g0, DecodeBandwidths(*at, "/at_g0", limits, deadline));
+  }
+  if (const JsonNode* cross = root.Find("cross_check")) {
+    if (cross->kind != JsonNode::Kind::kBool) return InvalidArgument("expected true or false", "/cross_check");
+    r.cross_check = cross->boolean;
+  }
+  if (const JsonNode* plots = root.Find("plots")) {
+    DOB_ASSIGN_OR_RETURN(r.plots, DecodePlots(*plots, limits));
+  }
+  if (const JsonNode* margins = root.Find("margins")) {
+    DOB_RETURN_IF_ERROR(RequireKind(*margins, JsonNode::Kind::kObject, "/margins", "an object {\"g0\": [...]}"));
+    DOB_RETURN_IF_ERROR(OnlyKnownMembers(*margins, "/margins", {"g0"}));
+    DOB_ASSIGN_OR_RETURN(const JsonNode* g0, RequiredMember(*margins, "/margins", "g0"));
+    DOB_ASSIGN_OR_RETURN(r.margins_g0, DecodeBandwidths(*g0, "/margins/g0", limits, deadline));
+  }
+  return r;
+}
+
+StatusOr<GLowerRequest> DecodeGLowerRequest(std::string_view body, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check(kStage));
+  DOB_ASSIGN_OR_RETURN(JsonNode root, ParseJson(body, limits.json));
+  return DecodeGLowerRequest(root, limits, deadline);
+}
+
+}  // namespace dob

@@ -1,0 +1,414 @@
+#include "proto/response.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "detail/exact_json.h"
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "solvers/exact/kharitonov.h"
+
+namespace dob {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+using detail::IntegerJson;
+using Forms = detail::ExactForms;
+
+// An object with room for `keys` members: ordered_json keeps them in a vector, which would
+// otherwise grow (and move every member) several times per object.
+json ObjectFor(std::size_t keys) {
+  json out = json::object();
+  out.get_ref<json::object_t&>().reserve(keys);
+  return out;
+}
+
+json ConditionJson(const BoundaryCondition& c) {
+  using Source = BoundaryCondition::Source;
+  const char* kind = c.kind == BoundaryCondition::Kind::kConstantTerm         ? "constant_coefficient"
+                     : c.kind == BoundaryCondition::Kind::kLeadingCoefficient ? "leading_coefficient"
+                                                                              : "hurwitz_determinant";
+  json out = ObjectFor(11);
+  out["loop"] = c.loop ? json(LoopName(*c.loop)) : json(nullptr);  // Analyze sets it on every condition
+  out["source"] = c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge";
+  if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
+  if (c.source != Source::kKharitonov) {
+    json fixed = json::object();
+    for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);
+    out["parameters"] = std::move(fixed);  // the parameters held at a bound (exact)
+  }
+  if (c.source == Source::kEdge) {
+    out["varying"] = c.varying;
+    out["kappa"] = c.kappa ? json(*c.kappa) : json(nullptr);  // numeric position on the edge
+    out["whole_edge"] = c.whole_edge;
+  }
+  out["condition"] = kind;
+  out["order"] = c.order;
+  if (c.omega) out["omega"] = *c.omega;  // numeric crossing frequency at g_lower
+  out["description"] = c.Describe();
+  return out;
+}
+
+json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
+  json out = json::array();
+  for (const auto& c : conditions) out.push_back(ConditionJson(c));
+  return out;
+}
+
+// Builds one response. The same endpoint appears several times (g_lower, its loop, the
+// stable sets), so each number's forms are computed once per response. The refinements run
+// under the request's deadline; the first failure is kept (status()) and every number after it
+// gets placeholder forms, so the JSON built so far is thrown away by the caller, never sent.
+class ResponseWriter {
+ public:
+  explicit ResponseWriter(const Deadline& deadline) : deadline_(deadline) {}
+
+  const Forms& ExactForms(const AlgebraicNumber& x) {
+    const detail::ExactFormsMemo::Entry* e = Entry(x);
+    return e != nullptr ? e->forms : kPlaceholder.forms;
+  }
+
+  // `x` refined to 1e-32 (its decimal forms are then cheap): the summary line's 13 digits.
+  const AlgebraicNumber& Refined(const AlgebraicNumber& x) {
+    const detail::ExactFormsMemo::Entry* e = Entry(x);
+    return e != nullptr ? e->refined : kPlaceholder.refined;
+  }
+
+  // OK, or the first deadline failure; looked at between the parts of the response too.
+  const Status& status() const { return status_; }
+  bool Check(const char* stage) {
+    if (status_.ok()) status_ = deadline_.Check(stage);
+    return status_.ok();
+  }
+
+  json StableSetJson(const StableSetInG0& set) {
+    json out = json::array();
+    for (const auto& iv : set.intervals) {
+      json e = ObjectFor(4);
+      Forms from = ExactForms(iv.from.value);
+      std::optional<Forms> to;
+      if (iv.to) to = ExactForms(iv.to->value);
+      e["from"] = from.value;
+      e["to"] = to ? json(to->value) : json(nullptr);
+      e["from_exact"] = std::move(from.exact);
+      e["to_exact"] = to ? std::move(to->exact) : json(nullptr);
+      out.push_back(std::move(e));
+    }
+    return out;
+  }
+
+  void PutLowerBound(json& out, const Boundary* g_lower) {  // nullptr: no finite bound
+    std::optional<Forms> forms;
+    if (g_lower) forms = ExactForms(g_lower->value);
+    out["g_lower"] = forms ? json(forms->value) : json(nullptr);
+    out["g_lower_exact"] = forms ? std::move(forms->exact) : json(nullptr);
+    out["limited_by"] = g_lower ? ConditionsJson(g_lower->conditions) : json::array();
+  }
+
+  json LoopJson(const LoopAnalysis& l);
+
+ private:
+  const detail::ExactFormsMemo::Entry* Entry(const AlgebraicNumber& x) {
+    if (!status_.ok()) return nullptr;
+    StatusOr<const detail::ExactFormsMemo::Entry*> e = memo_.Of(x, deadline_);
+    if (!e.ok()) {
+      status_ = e.status();
+      return nullptr;
+    }
+    return *e;
+  }
+
+  static inline const detail::ExactFormsMemo::Entry kPlaceholder{AlgebraicNumber(), AlgebraicNumber(),
+                                                                   Forms{0, json(nullptr)}};
+  const Deadline& deadline_;
+  Status status_;
+  detail::ExactFormsMemo memo_;
+};
+
+std::vector<std::string> VariableNames(const PolynomialFamily& f) {
+  std::vector<std::string> names = {"s", "g0"};
+  for (const auto& p : f.parameters) names.push_back(p.name);
+  return names;
+}
+
+json NumericSetJson(const std::vector<NumericInterval>& set) {
+  json out = json::array();
+  for (const auto& iv : set) out.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
+  return out;
+}
+
+// ω as JSON: a number, or null for ω = ∞ (a degree drop) — JSON has no infinity.
+json FrequencyJson(const Margin& m) {
+  if (m.cause == MarginCause::kNominalUnstable || m.cause == MarginCause::kUnbounded) return nullptr;
+  return std::isinf(m.frequency) ? json(nullptr) : json(m.frequency);
+}
+
+// Whether the answer decides, and what its set is: beside "exact" and "conservative".
+void PutStanding(json& out, SetStanding standing, bool decided, const std::string& undecided_reason) {
+  out["stable_set_is"] = SetStandingName(standing);
+  out["decided"] = decided;
+  if (!decided) out["undecided_reason"] = undecided_reason;
+}
+
+json ResponseWriter::LoopJson(const LoopAnalysis& l) {
+  json out = ObjectFor(24);
+  if (const NumericDetails* numeric = l.found.numeric()) {
+    const NumericBound& n = numeric->bound;
+    out["g_lower"] = n.g_lower ? json(*n.g_lower) : json(nullptr);
+    out["g_lower_exact"] = nullptr;
+    out["limited_by"] = json::array();
+    if (n.g_lower && *n.g_lower > 0) {
+      out["limited_by"].push_back(json{{"cause", MarginCauseName(n.at_g_lower.cause)}, {"omega", FrequencyJson(n.at_g_lower)}});
+    }
+    out["stable_set"] = NumericSetJson(n.stable_set);
+    out["numeric"] = json{{"tolerance", n.tolerance}, {"margin_evaluations", n.margin_evaluations}};
+  } else {
+    PutLowerBound(out, l.found.set.LowerBound());
+    out["stable_set"] = StableSetJson(l.found.set);
+  }
+  out["structure"] = FamilyStructureName(l.structure);
+  out["method"] = MethodName(l.found.method);
+  out["exact"] = l.found.exact;
+  out["conservative"] = l.found.conservative;
+  PutStanding(out, l.standing(), l.decided, l.undecided_reason);
+  out["degree"] = l.family.degree();
+  json coefficients = json::array();
+  const std::vector<std::string> names = VariableNames(l.family);
+  for (int k = l.family.degree(); k >= 0; --k) {
+    coefficients.push_back(l.family.coefficients[static_cast<std::size_t>(k)].ToString(names));
+  }
+  out["characteristic_polynomial"] = std::move(coefficients);  // descending powers of s
+  json parameters = json::array();
+  for (const auto& p : l.family.parameters) {
+    json parameter = ObjectFor(3);
+    parameter["name"] = p.name;
+    parameter["origin"] = p.origin;
+    json interval = json::array();
+    interval.push_back(ToString(p.lo));
+    interval.push_back(ToString(p.hi));
+    parameter["interval"] = std::move(interval);
+    parameters.push_back(std::move(parameter));
+  }
+  out["parameters"] = std::move(parameters);
+  json factor = json::array();
+  for (int k = l.common_factor.degree(); k >= 0; --k) factor.push_back(ToString(l.common_factor.coefficient(k)));
+  json common_factor = ObjectFor(2);
+  common_factor["polynomial"] = std::move(factor);
+  common_factor["hurwitz"] = l.common_factor_hurwitz;
+  out["common_factor"] = std::move(common_factor);
+  out["critical_points"] = l.found.critical_points;
+  if (const auto* edge = std::get_if<EdgeDetails>(&l.found.details)) {
+    out["vertices"] = edge->vertices;
+    out["edges"] = edge->edges;
+  }
+  out["notes"] = l.notes;
+  if (!l.cross_check.empty() || !l.cross_check_note.empty()) {
+    json checks = json::array();
+    for (const auto& c : l.cross_check) {
+      checks.push_back(json{{"solver", c.solver},
+                            {"g0", c.g0 ? json(*c.g0) : json(nullptr)},
+                            {"evaluations", c.evaluations},
+                            {"converged", c.converged},
+                            {"message", c.message}});
+    }
+    out["cross_check"] = json{{"numeric", true}, {"results", std::move(checks)}, {"note", l.cross_check_note.empty() ? json(nullptr) : json(l.cross_check_note)}};
+  }
+  return out;
+}
+
+json WitnessJson(const Witness& w) {
+  json parameters = json::object();
+  for (const auto& [name, value] : w.parameters) parameters[name] = ToString(value);
+  json polynomial = json::array();
+  for (auto it = w.polynomial.rbegin(); it != w.polynomial.rend(); ++it) polynomial.push_back(ToString(*it));
+  json roots = json::array();
+  for (const auto& r : w.roots) roots.push_back(json::array({r.real(), r.imag()}));
+  return json{{"parameters", parameters},
+              {"polynomial", polynomial},  // descending powers of s, exact
+              {"violates", w.violates},
+              {"marginal", w.marginal},
+              {"roots", roots}};  // numeric [re, im], largest real part first
+}
+
+json LoopAtJson(const LoopAtG0& l) {
+  json out{{"robustly_stable", l.robustly_stable ? json(*l.robustly_stable) : json(nullptr)}};  // null: not decided
+  if (l.robustly_stable != true) {
+    out["witness"] = l.witness ? WitnessJson(*l.witness) : json(nullptr);
+    if (!l.reason.empty()) out["reason"] = l.reason;
+  }
+  return out;
+}
+
+}  // namespace
+
+json CurvesJson(const std::vector<PlotCurve>& curves) {
+  json out = json::array();
+  for (const auto& c : curves) {
+    json t = json::array(), x = json::array(), y = json::array();
+    for (const auto& p : c.points) {
+      t.push_back(p.t);
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+    json e{{"loop", LoopName(c.loop)}, {"kind", c.kind}, {"member", c.member}};
+    if (c.kind != "margin") e["g0"] = c.g0;
+    e["t"] = std::move(t);
+    e["x"] = std::move(x);
+    e["y"] = std::move(y);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// The stable sets as [from, to] pairs of doubles (to = null for +∞), for the g0 axis of a chart.
+json AxisSetJson(const StableSetInG0& set) {
+  json out = json::array();
+  for (const auto& iv : set.intervals) {
+    out.push_back(json::array({iv.from.value.ToDouble(), iv.to ? json(iv.to->value.ToDouble()) : json(nullptr)}));
+  }
+  return out;
+}
+
+json AxisSetJson(const std::vector<NumericInterval>& set) {
+  json out = json::array();
+  for (const auto& iv : set) out.push_back(json::array({iv.from, iv.to ? json(*iv.to) : json(nullptr)}));
+  return out;
+}
+
+json PlotsJson(const AnalysisResult& r, const PlotData& p) {
+  json sets{{"design", r.numeric ? AxisSetJson(r.numeric->intervals) : AxisSetJson(r.set)}};
+  for (const LoopAnalysis* l : {&r.inner, &r.outer}) {
+    const NumericDetails* numeric = l->found.numeric();
+    sets[LoopName(l->loop)] = numeric ? AxisSetJson(numeric->bound.stable_set) : AxisSetJson(l->found.set);
+  }
+  return json{{"numeric", true},
+              {"mikhailov", CurvesJson(p.mikhailov)},
+              {"z", CurvesJson(p.z)},
+              {"margin", CurvesJson(p.margin)},
+              {"stable_set", sets}};
+}
+
+StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* plots, const Deadline& deadline) {
+  constexpr const char* kStage = "the encoding of the response";
+  ResponseWriter writer(deadline);
+  if (!writer.Check(kStage)) return writer.status();
+  json out = ObjectFor(20);
+  if (r.numeric) {
+    out["g_lower"] = r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr);
+    out["g_lower_exact"] = nullptr;
+    out["stable_set"] = NumericSetJson(r.numeric->intervals);
+  } else {
+    writer.PutLowerBound(out, r.g_lower ? &*r.g_lower : nullptr);
+    out["stable_set"] = writer.StableSetJson(r.set);
+  }
+  json require = json::array();
+  for (Loop l : r.require) require.push_back(LoopName(l));
+  out["require"] = std::move(require);
+  out["exact"] = r.exact();
+  out["conservative"] = r.conservative();
+  PutStanding(out, r.standing(), r.decided, r.undecided_reason);
+  json loops = ObjectFor(2);
+  loops["inner"] = writer.LoopJson(r.inner);
+  if (!writer.Check(kStage)) return writer.status();
+  loops["outer"] = writer.LoopJson(r.outer);
+  if (!writer.Check(kStage)) return writer.status();
+  out["loops"] = std::move(loops);
+  if (!r.at_g0.empty()) {
+    json at = json::array();
+    for (const auto& a : r.at_g0) {
+      at.push_back(json{{"g0", ToDouble(a.g0)},
+                        {"g0_exact", ToString(a.g0)},
+                        {"robustly_stable", a.robustly_stable ? json(*a.robustly_stable) : json(nullptr)},
+                        {"loops", json{{"inner", LoopAtJson(a.inner)}, {"outer", LoopAtJson(a.outer)}}}});
+    }
+    out["at_g0"] = std::move(at);
+  }
+  if (!r.margins.empty()) {
+    json margins = json::array();
+    auto value = [](const Margin& m) { return m.value ? json(*m.value) : json(nullptr); };
+    for (const auto& m : r.margins) {
+      margins.push_back(json{{"g0", ToDouble(m.g0)},
+                             {"inner", value(m.inner)},
+                             {"outer", value(m.outer)},
+                             {"causes", json{{"inner", MarginCauseName(m.inner.cause)}, {"outer", MarginCauseName(m.outer.cause)}}},
+                             {"frequencies", json{{"inner", FrequencyJson(m.inner)}, {"outer", FrequencyJson(m.outer)}}}});
+    }
+    out["margins"] = std::move(margins);
+    out["margins_numeric"] = true;
+  }
+  if (plots) {
+    if (!writer.Check(kStage)) return writer.status();
+    out["plots"] = PlotsJson(r, *plots);
+  }
+  out["warnings"] = r.warnings;
+  out["hints"] = r.hints;
+  out["summary"] = r.Summary(r.g_lower && !r.numeric ? &writer.Refined(r.g_lower->value) : nullptr);
+  out["elapsed_ms"] = r.elapsed_ms;
+  if (!writer.Check(kStage)) return writer.status();
+  return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+int HttpStatusFor(const Status& status) {
+  switch (status.code()) {
+    case StatusCode::kOk: return 200;
+    case StatusCode::kInvalidArgument: return 400;
+    case StatusCode::kLimitExceeded: return 422;
+    case StatusCode::kUnsupported: return 422;
+    case StatusCode::kDeadlineExceeded: return 504;
+    case StatusCode::kInternal: return 500;
+  }
+  return 500;
+}
+
+std::string EncodeProblem(const Status& status, int http_status, int indent, std::string_view type) {
+  std::string slug = StatusCodeName(status.code());
+  for (char& c : slug) c = c == ' ' ? '-' : c;
+  const char* title = "Invalid request";
+  switch (status.code()) {
+    case StatusCode::kOk: title = "OK"; break;
+    case StatusCode::kInvalidArgument: title = "Invalid request"; break;
+    case StatusCode::kLimitExceeded: title = "Limit exceeded"; break;
+    case StatusCode::kUnsupported: title = "Not supported"; break;
+    case StatusCode::kDeadlineExceeded: title = "Deadline exceeded"; break;
+    case StatusCode::kInternal: title = "Internal error"; break;
+  }
+  // Transport-level answers keep their HTTP meaning in the title and the type: the transport
+  // refused the request, no analysis did.
+  struct TransportKind {
+    int status;
+    const char* slug;
+    const char* title;
+  };
+  static constexpr TransportKind kTransport[] = {
+      {400, nullptr, nullptr},  // a 400 keeps the Status's type (invalid-argument, ...)
+      {404, "not-found", "Not found"},
+      {405, "method-not-allowed", "Method not allowed"},
+      {408, "request-timeout", "Request timeout"},
+      {411, "length-required", "Length required"},
+      {413, "payload-too-large", "Payload too large"},
+      {415, "unsupported-media-type", "Unsupported media type"},
+      {417, "expectation-failed", "Expectation failed"},
+      {421, "misdirected-request", "Misdirected request"},
+      {431, "header-fields-too-large", "Request header fields too large"},
+      {503, "unavailable", "Service unavailable"},
+      {505, "http-version-not-supported", "HTTP version not supported"},
+  };
+  for (const TransportKind& k : kTransport) {
+    if (k.status == http_status && k.slug) slug = k.slug, title = k.title;
+  }
+  if (!type.empty()) slug = std::string(type);
+  json out{{"type", "urn:dob-robust:problem:" + slug},
+           {"title", title},
+           {"status", http_status},
+           {"detail", status.message()}};
+  if (!status.field().empty()) out["pointer"] = status.field();
+  // Invalid UTF-8 echoed from a request must not make the problem itself unprintable.
+  return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace dob
