@@ -29,7 +29,7 @@ find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 # tcmalloc (gperftools): the exact engine allocates many small GMP numbers; tcmalloc serves them
-# about 20-25% faster than glibc's malloc (README "Benchmarks"). Linked into the binaries only.
+# about 20-25% faster than glibc's malloc (docs/performance.md). Linked into the binaries only.
 find_library(TCMALLOC_LIBRARY NAMES tcmalloc_minimal libtcmalloc_minimal.so.4)
 if(TCMALLOC_LIBRARY)
   set(DOB_FAST_MALLOC ${TCMALLOC_LIBRARY})
@@ -76,7 +76,7 @@ if(DOB_BUILD_TESTS)
   find_package(GTest REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # the HTTP tests' client
   add_subdirectory(tests)
-  add_subdirectory(tests/install)  # the version, the install tree, the README's scale-out recipes
+  add_subdirectory(tests/install)  # the version, the install tree, the documented scale-out recipes and the README examples
 endif()
 if(DOB_FUZZ)
   enable_testing()

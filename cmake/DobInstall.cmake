@@ -1,7 +1,7 @@
 # Man pages and the install tree (README "Install"). `cmake --install BUILD --prefix P` puts
 #   P/bin/dob-server, P/bin/dob-analyze
 #   P/share/man/man1/dob-server.1, P/share/man/man1/dob-analyze.1
-#   P/share/dob-robust/examples/*.json
+#   P/share/dob-robust/examples/*.json, *.ndjson
 # The pages are generated at build time from each binary's --help (cmake/help2man.cmake), so they
 # cannot drift from the flags; tests/install/install_test.sh installs into a temporary prefix
 # and checks the tree, the installed binaries and the rendered pages.
@@ -25,4 +25,4 @@ add_custom_target(dob_man_pages ALL DEPENDS ${DOB_MAN_PAGES})
 install(TARGETS dob-server dob-analyze RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${DOB_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dob-robust/examples
-        FILES_MATCHING PATTERN "*.json")
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.ndjson")

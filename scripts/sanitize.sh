@@ -4,7 +4,7 @@
 # with CTest. Any report fails the run: UBSan does not recover (-fno-sanitize-recover), ASan and
 # LeakSanitizer abort on their first report. Benchmarks are not built (their smoke test only
 # times things). Assertions stay on (no NDEBUG); -O1 keeps the exact engine fast enough.
-# Suppressions, each with its reason: tests/fuzz/sanitizers/ (README "Fuzzing and sanitizers").
+# Suppressions, each with its reason: tests/fuzz/sanitizers/ (docs/assurance.md).
 # Usage: scripts/sanitize.sh [extra ctest arguments, e.g. -R proto]
 # Environment: DOB_ASAN_BUILD_DIR (default build-asan), DOB_JOBS (default 2), CXX.
 set -euo pipefail

@@ -1,4 +1,4 @@
-// The bounds the deadline tests assert (README "Limits"): work under a Deadline stops within
+// The bounds the deadline tests assert (docs/api.md "Limits"): work under a Deadline stops within
 // kDeadlineSlack of its time point (the longest step between two checks), and an 80,000-key body
 // is refused within 100 ms. Sanitizer builds make the exact arithmetic about ten times slower,
 // so every bound is ten times larger there.

@@ -1,5 +1,5 @@
-// dob-analyze: the service's analyses offline, as a Unix filter (DESIGN.md §4 "CLI"; README
-// "Batch", "Errors", "Install"). The man page is generated from the --help text below at build
+// dob-analyze: the service's analyses offline, as a Unix filter (docs/api.md "Batch", "Errors";
+// README "Install"). The man page is generated from the --help text below at build
 // time (cmake/help2man.cmake), so the text keeps man's layout: section names at column 0, body at
 // column 7, an option or exit code at column 7 with its description after two spaces or on the
 // next lines, deeper-indented lines after a prose line printed verbatim.
@@ -105,7 +105,7 @@ EXAMPLES
        A batch with progress, counting the lines that failed:
               dob-analyze --batch --progress study.ndjson >results.ndjson
               grep -c '"error"' results.ndjson
-       A big study on every core with GNU parallel (README "Running a big study"):
+       A big study on every core with GNU parallel (docs/api.md "Running a big study"):
               parallel --pipe -N 1000 --keep-order --halt now,fail=1 \
                 dob-analyze --batch --batch-workers 1 - <study.ndjson >results.ndjson
 )";

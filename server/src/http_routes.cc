@@ -239,7 +239,7 @@ DoorDecision CheckRequestHead(const RequestHead& head, const DoorConfig& config)
   const bool head_request = head.method == "HEAD" && route->method == "GET";
   if (head.method != route->method && !head_request) {
     HttpReply reply = TransportProblem(ProblemKind::kMethodNotAllowed, "use " + std::string(route->method) + " " +
-                                                                           std::string(route->path) + "; see README");
+                                                                           std::string(route->path) + "; see docs/api.md");
     reply.headers.emplace_back("Allow", AllowOf(*route));
     return refuse(std::move(reply), has_body);
   }

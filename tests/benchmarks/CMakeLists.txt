@@ -18,12 +18,12 @@ add_test(NAME analyze_benchmark_smoke COMMAND analyze_benchmark --benchmark_min_
 set_tests_properties(analyze_benchmark_smoke PROPERTIES TIMEOUT 300)
 
 # deadline_slack: how late the worst limit-sized requests answer 504 after deadlines of
-# 100/500/2000 ms (README "Limits"); a measurement, run by hand: build/deadline_slack.
+# 100/500/2000 ms (docs/api.md "Limits"); a measurement, run by hand: build/deadline_slack.
 add_executable(deadline_slack deadline_slack.cc)
 target_link_libraries(deadline_slack PRIVATE dob::server ${DOB_FAST_MALLOC})
 target_include_directories(deadline_slack PRIVATE ${PROJECT_SOURCE_DIR})
 
-# The README's `build/deadline_slack` runs (every input once, 20 ms deadlines: a 200 or a 504 each;
+# docs/performance.md's `build/deadline_slack` runs (every input once, 20 ms deadlines: a 200 or a 504 each;
 # the figures themselves are docs/performance.md's, measured, never asserted).
 add_test(NAME deadline_slack_smoke COMMAND deadline_slack --deadlines 20)
 set_tests_properties(deadline_slack_smoke PROPERTIES TIMEOUT 300)

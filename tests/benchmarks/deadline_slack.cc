@@ -1,4 +1,4 @@
-// deadline_slack: how late a request answers 504 after its deadline (README "Limits").
+// deadline_slack: how late a request answers 504 after its deadline (docs/api.md "Limits").
 //
 // The deadline is checked between steps, never inside one, so a request that runs out of time
 // answers late by the longest step it was in when the time point passed. This program builds

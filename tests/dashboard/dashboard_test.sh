@@ -5,7 +5,7 @@
 #    and the rendered DOM (chromium --dump-dom, virtual time) shows g_lower = 24.0173… in
 #    #g-lower, its 30-digit exact form, the stable set drawn (#stable-set rects), polylines in
 #    #mikhailov, #margin and #z (with the unit square), and #status in state "done".
-# 3. /?run=affine: the Edge-theorem answer 165.18… (DESIGN.md §6).
+# 3. /?run=affine: the Edge-theorem answer 165.18… (docs/ARCHITECTURE.md §7).
 # 4. /?request=<the affine example with method kharitonov>: #g-lower and #summary say "not decided"
 #    (never "none"), and the loop notes are listed; /?request=<bad JSON body>: the problem (title,
 #    detail, pointer) is shown in #error.

@@ -1,4 +1,4 @@
-// Shared by the libFuzzer harnesses (tests/fuzz/README in the top-level README "Fuzzing"):
+// Shared by the libFuzzer harnesses (docs/assurance.md):
 // small limits so that one input runs in milliseconds, and the invariants every harness checks.
 //
 // A violated invariant calls Finding(), which prints what was wrong and aborts: libFuzzer then

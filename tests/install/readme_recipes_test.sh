@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The README's "Install" block and the three recipes of "Running a big study" (GNU parallel with
-# dob-analyze, GNU parallel with curl against dob-server, a Slurm job array), taken out of
-# README.md and run exactly as written — so they cannot drift — on a generated study of 3,000
+# The README's "Install" block and the three recipes of docs/api.md "Running a big study" (GNU
+# parallel with dob-analyze, GNU parallel with curl against dob-server, a Slurm job array), taken
+# out of the documents and run exactly as written — so they cannot drift — on a generated study of 3,000
 # varied g-lower requests with ids (some Edge-theorem, some invalid; fewer under the sanitizers). Every recipe must give back
 # every line, in order, equal to one `dob-analyze --batch` run of the whole study (but
 # elapsed_ms, and line numbers, which restart in each 1,000-line chunk), and must fail loudly
@@ -16,6 +16,7 @@ build=$2
 root=$3
 . "$root/tests/server/cli_lib.sh"
 readme=$root/README.md
+api=$root/docs/api.md
 server_pid=
 trap 'if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null; wait "$server_pid" 2>/dev/null; fi; rm -rf "$tmp"' EXIT
 
@@ -23,19 +24,19 @@ for tool in parallel curl; do
   command -v "$tool" >/dev/null || { fail "$tool is not installed (scripts/install-deps.sh installs it)"; finish; }
 done
 
-# readme_block HEADING N: the N-th ```sh block of the README section whose heading line is HEADING.
-readme_block() {
-  awk -v heading="$1" -v n="$2" '
+# doc_block FILE HEADING N: the N-th ```sh block of the section of FILE whose heading line is HEADING.
+doc_block() {
+  awk -v heading="$2" -v n="$3" '
     $0 == heading { inside = 1; next }
     inside && /^#+ / { inside = 0 }
     inside && /^```sh$/ && ++count == n { printing = 1; next }
     printing && /^```$/ { exit }
-    printing { print }' "$readme"
+    printing { print }' "$1"
 }
-install_block=$(readme_block '## Install' 1)
-cli_recipe=$(readme_block '### Running a big study' 1)
-curl_recipe=$(readme_block '### Running a big study' 2)
-slurm_recipe=$(readme_block '### Running a big study' 3)
+install_block=$(doc_block "$readme" '## Install' 1)
+cli_recipe=$(doc_block "$api" '### Running a big study' 1)
+curl_recipe=$(doc_block "$api" '### Running a big study' 2)
+slurm_recipe=$(doc_block "$api" '### Running a big study' 3)
 # Each block must still be the one this test is about: a README edit that moves them fails here.
 grep -q 'cmake --install build' <<<"$install_block" || fail "README Install: no 'cmake --install build' block"
 grep -q 'parallel .*dob-analyze\|dob-analyze --batch' <<<"$cli_recipe" || fail "big study block 1 is not the dob-analyze recipe"

@@ -22,7 +22,7 @@ namespace {
 
 using nlohmann::json;
 
-// Reference values, derived independently of the engine (DESIGN.md §6):
+// Reference values, derived independently of the engine (docs/ARCHITECTURE.md §7):
 //   inner loop: roots of 2g² − 31g + 9, i.e. (31 ∓ √889)/4;
 //   outer loop: the two positive roots of 1647g³ − 35527g² − 96846g + 1620.
 const double kInnerLow = (31.0 - std::sqrt(889.0)) / 4.0;
@@ -237,7 +237,7 @@ TEST(NumericResponseTest, NumericGLowerSaysItIsNumeric) {
 }
 
 // Margins at g0 = 1 (both loops unstable: ρ < 1, a crossing) and g0 = 100 (the degree-drop caps
-// 41/39 and 46/39, DESIGN.md §2; ω = ∞ is null on the wire).
+// 41/39 and 46/39, docs/ARCHITECTURE.md §3; ω = ∞ is null on the wire).
 TEST(NumericResponseTest, MarginsCarryValueCauseAndFrequency) {
   const json d = NumericDoc();
   ASSERT_EQ(d["margins"].size(), 2u);

@@ -10,7 +10,7 @@ dob_add_test(server_http_routes_test SOURCES http_routes_test.cc request_parser_
 dob_add_test(server_http_robustness_test SOURCES http_robustness_test.cc
              LIBS dob::server nlohmann_json::nlohmann_json Threads::Threads)
 
-# The CLI: exit codes and stdout of the built dob-analyze (DESIGN.md §4 "CLI").
+# The CLI: exit codes and stdout of the built dob-analyze (docs/api.md "CLI").
 add_test(NAME server_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:dob-analyze> ${PROJECT_SOURCE_DIR})
 set_tests_properties(server_cli_test PROPERTIES TIMEOUT 120)

@@ -1,5 +1,5 @@
 // Bad requests shared by handlers_test.cc (one TEST each) and http_test.cc (all of them over a
-// socket, each followed by a good request). Each case is the paper request (DESIGN.md §4) with
+// socket, each followed by a good request). Each case is the paper request (docs/api.md) with
 // one thing broken, and the reply the contract asks for: a 4xx status and the pointer of the
 // offending field.
 #pragma once

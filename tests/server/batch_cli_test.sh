@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of dob-analyze --batch (server/src/analyze_main.cc, README "Batch"): one NDJSON line
+# CLI contract of dob-analyze --batch (server/src/analyze_main.cc, docs/api.md "Batch"): one NDJSON line
 # per request line on stdout, in input order, exit 0 when the batch ran even if lines failed;
 # the problem JSON and exit 3 when the batch as a whole is over a limit; exit 2 for an
 # unreadable file; progress on stderr only on a terminal or with --progress, at most a few

@@ -1,7 +1,7 @@
 // Tests of server/batch_handler.h and server/sweep_handler.h without sockets: a batch answers
 // every line in input order (slow, fast and bad lines mixed), echoes ids and line numbers,
 // skips blank lines and keeps its limits; a sweep answers every point like POST /v1/g-lower.
-// Reference values: the paper's bounds (DESIGN.md §6), not the code's own output.
+// Reference values: the paper's bounds (docs/ARCHITECTURE.md §7), not the code's own output.
 #include "server/batch_handler.h"
 #include "server/sweep_handler.h"
 
@@ -20,7 +20,7 @@ namespace {
 using testing::Json;
 using testing::kPaperOuterGLower;
 
-constexpr double kAffineOuterGLower = 165.181709412870;  // DESIGN.md §6, edge theorem
+constexpr double kAffineOuterGLower = 165.181709412870;  // docs/ARCHITECTURE.md §7, edge theorem
 
 std::string Compact(const std::string& json_text) { return Json::parse(json_text).dump(); }
 std::string PaperLine() { return Compact(testing::kPaperRequest); }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of dob-analyze (DESIGN.md §4, server/src/analyze_main.cc): the response JSON on stdout
+# CLI contract of dob-analyze (docs/api.md, server/src/analyze_main.cc): the response JSON on stdout
 # and exit 0 on an answer; the problem JSON on stdout, one "dob-analyze: DETAIL (at POINTER)"
 # line on stderr and exit 2 on invalid input or bad usage, 3 on a limit, 1 when stdout cannot be
 # written; input read only up to its limit; --help in man's layout, --version.
@@ -53,7 +53,7 @@ run "unknown option" 2 --frobnicate "$root/examples/paper-interval.json"
 expect_problem "unknown option" 400
 
 # 7. The affine example through the Edge theorem: exit 0, the paper's outer bound (166 rad/s printed,
-#    165.181709412870 exact: DESIGN.md §6).
+#    165.181709412870 exact: docs/ARCHITECTURE.md §7).
 run "edge answer" 0 "$root/examples/paper-affine.json"
 expect_in "edge answer" '"g_lower":165.18170941287'
 

@@ -25,7 +25,7 @@ namespace {
 using testing::BadCase;
 using testing::Json;
 
-// Inner-loop g_lower of the paper case, (31 + √889)/4 (DESIGN.md §6).
+// Inner-loop g_lower of the paper case, (31 + √889)/4 (docs/ARCHITECTURE.md §7).
 const double kInnerGLower = (31.0 + std::sqrt(889.0)) / 4.0;
 
 using testing::ReadExample;
@@ -242,7 +242,7 @@ TEST(HandleGLowerGood, Pretty) {
 }
 
 // The affine example asks for "edge", which is not available yet: 422 "not supported" at /method.
-// The affine example (uncertain numerator) through the Edge theorem: DESIGN.md §6 gives the
+// The affine example (uncertain numerator) through the Edge theorem: docs/ARCHITECTURE.md §7 gives the
 // outer bound as the only positive root of 397842g⁴ − 47612693g³ − 2923512497g² − 10987626990g
 // − 9301059900 = 165.181709412870 (the paper prints 166) and the inner as 58.5942147996668.
 TEST(HandleGLowerGood, AffineEdgeAnswersThePaper) {
@@ -258,7 +258,7 @@ TEST(HandleGLowerGood, AffineEdgeAnswersThePaper) {
 }
 
 // Kharitonov on the hull of the affine family: 200, conservative, and no finite g_lower
-// (DESIGN.md §6: at the (+,−) Kharitonov vertex a₂a₁ < a₃a₀ as g0 → ∞).
+// (docs/ARCHITECTURE.md §7: at the (+,−) Kharitonov vertex a₂a₁ < a₃a₀ as g0 → ∞).
 TEST(HandleGLowerGood, AffineKharitonovIsConservativeWithoutBound) {
   Json request = Json::parse(ReadExample("paper-affine.json"));
   request["method"] = "kharitonov";

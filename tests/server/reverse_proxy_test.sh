@@ -244,7 +244,7 @@ else
 fi
 
 # --- streaming: a fast line reaches the client well before the slow line behind it is done.
-# Line 2 is the README's Edge-theorem scaling case at m = 7 (a degree-11 loop, 448 edges per loop,
+# Line 2 is docs/performance.md's Edge-theorem scaling case at m = 7 (a degree-11 loop, 448 edges per loop,
 # ~2 s), cut by --deadline-ms 1000 (a 504 line) or answered, either way after >= ~0.5 s. nginx
 # holds line 1 back until line 2 is there only with proxy_buffering on *and* without dob-server's
 # X-Accel-Buffering: no (checked directly below): the doc's block says proxy_buffering off, so

@@ -1,4 +1,4 @@
-// End-to-end analyses through Analyze(): the paper's interval case against DESIGN.md §6, and
+// End-to-end analyses through Analyze(): the paper's interval case against docs/ARCHITECTURE.md §7, and
 // small cases whose answers are derived by hand in the comments.
 #include "solvers/analyze.h"
 

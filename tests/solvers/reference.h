@@ -1,4 +1,4 @@
-// Independent reference values for the solver tests: closed forms from DESIGN.md §6 and the
+// Independent reference values for the solver tests: closed forms from docs/ARCHITECTURE.md §7 and the
 // dissertation, and plain long-double bisection on the defining polynomials written out here.
 // Nothing here calls the code under test.
 #pragma once
@@ -32,7 +32,7 @@ inline long double Horner(const std::vector<long double>& descending, long doubl
   return v;
 }
 
-// Paper interval case, inner loop: roots of 2g² − 31g + 9 (DESIGN.md §6).
+// Paper interval case, inner loop: roots of 2g² − 31g + 9 (docs/ARCHITECTURE.md §7).
 inline double PaperInnerLow() { return (31.0L - std::sqrt(889.0L)) / 4; }
 inline double PaperInnerGLower() { return (31.0L + std::sqrt(889.0L)) / 4; }
 // Paper interval case, outer loop: positive roots of 1647g³ − 35527g² − 96846g + 1620.
@@ -42,7 +42,7 @@ inline double PaperOuterRoot(long double lo, long double hi) {
 inline double PaperOuterLow() { return PaperOuterRoot(0.001L, 0.1L); }
 inline double PaperOuterGLower() { return PaperOuterRoot(20, 30); }
 
-// Paper affine case (β uncertain, DESIGN.md §6): outer = the only positive root of
+// Paper affine case (β uncertain, docs/ARCHITECTURE.md §7): outer = the only positive root of
 // 397842g⁴ − 47612693g³ − 2923512497g² − 10987626990g − 9301059900; inner = 2nd positive root
 // of 464g³ + 31111g² − 3439710g + 1391175.
 inline double PaperAffineOuterGLower() {

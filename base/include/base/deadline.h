@@ -1,4 +1,4 @@
-// Deadline: the one form in which a time limit crosses the code (README "Limits").
+// Deadline: the one form in which a time limit crosses the code (docs/api.md "Limits").
 //
 // A request gets one Deadline when its first byte arrives (server/), and everything that works
 // for it — decoding, classification, root isolation, elimination, the edge loop, the worst-case

@@ -1,6 +1,6 @@
 // Status and StatusOr: how every module reports "could not run".
 //
-// Conventions (DESIGN.md §3, habit 4): answers such as "unstable", "no finite g_lower" or
+// Conventions (docs/ARCHITECTURE.md §5, habit 4): answers such as "unstable", "no finite g_lower" or
 // "degree drop" are results, never a Status. A Status says the work could not be done:
 // invalid input, a limit exceeded, a capability not available, a deadline, an internal fault.
 // It lives at the bottom of the dependency chain (polynomial/) so that every module above can

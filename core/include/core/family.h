@@ -3,7 +3,7 @@
 //
 // Variable layout of every MultiPolynomial here: index 0 = s, 1 = g0, 2 + j = parameter j
 // (FamilyVariables). A family is held in ascending powers of s; coefficient k is a polynomial
-// in (g0, q) with no s. The structure of a family (DESIGN.md §2) decides which theorem is exact:
+// in (g0, q) with no s. The structure of a family (docs/ARCHITECTURE.md §3) decides which theorem is exact:
 // interval → Kharitonov, affine → Edge theorem, multilinear/polynomial → neither.
 #pragma once
 

@@ -2,7 +2,7 @@
 //
 // With G = N/D, Gn = Nn/Dn, C = Cn/Cd (lowest terms) and Q = Qn/Qd = g0^n/(s+g0)^n (or the
 // custom denominator of DobFilter)
-// (DESIGN.md §2, clearing the denominators of eq. 3.5 and 3.7):
+// (docs/ARCHITECTURE.md §3, clearing the denominators of eq. 3.5 and 3.7):
 //   inner  P_i = Nn·D·(Qd − Qn) + N·Dn·Qn
 //   outer  P_o = Cd·P_i + N·Nn·Cn·Qd
 // A factor shared by every member (e.g. Nn when N = Nn is known) is split off, checked for

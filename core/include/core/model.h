@@ -62,7 +62,7 @@ struct DobProblem {
   std::vector<Loop> require = {Loop::kInner, Loop::kOuter};  // eq. 3.25 by default
 };
 
-// Documented limits (README "Limits"); the server and CLI may raise or lower them by flag.
+// Documented limits (docs/api.md "Limits"); the server and CLI may raise or lower them by flag.
 struct ProblemLimits {
   int max_degree = 40;        // degree in s of either characteristic polynomial
   int max_parameters = 12;    // uncertain (interval) coefficients of the plant

@@ -27,7 +27,7 @@
 namespace dob {
 
 struct ExpressionLimits {
-  // Longest text accepted, in characters (DESIGN.md §4: expressions ≤ 10,000 characters).
+  // Longest text accepted, in characters (docs/api.md: expressions ≤ 10,000 characters).
   std::size_t max_length = 10000;
   // Deepest nesting of parentheses and unary signs: "-(-(q1))" has depth 4. Bounds recursion
   // (a few stack frames per level).

@@ -30,7 +30,7 @@ struct RationalParseLimits {
   // Largest |exponent| accepted in scientific notation ("1e400" is refused by default): the
   // exponent becomes a power of ten held exactly, so it bounds memory and time.
   int max_exponent = 400;
-  // Longest text accepted, in characters (DESIGN.md §4: expressions ≤ 10,000 characters).
+  // Longest text accepted, in characters (docs/api.md: expressions ≤ 10,000 characters).
   std::size_t max_length = 10000;
 };
 

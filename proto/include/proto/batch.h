@@ -1,4 +1,4 @@
-// The NDJSON wire of POST /v1/batch and dob-analyze --batch (README "Batch").
+// The NDJSON wire of POST /v1/batch and dob-analyze --batch (docs/api.md "Batch").
 //
 // Input: one POST /v1/g-lower body per line (newline-delimited JSON, "\n" or "\r\n"), with one
 // optional extra top-level member "id" — a string or a number — that is echoed back and removed

@@ -1,7 +1,7 @@
 // Encoder of the POST /v1/family answer: FamilyResult → response JSON (compact unless `indent`
 // >= 0). Errors use EncodeProblem (proto/response.h), like every route.
 //
-// Fields (README "POST /v1/family"):
+// Fields (docs/api.md "POST /v1/family"):
 //   robustly_stable   true / false / null (null: not decided, e.g. multilinear structure)
 //   structure         "interval" / "affine" / "multilinear" / "polynomial"
 //   method            "kharitonov" / "edge" / "numeric" (the worst-case search: multilinear or

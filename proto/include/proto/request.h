@@ -1,4 +1,4 @@
-// Decoder of the v1 request (DESIGN.md §4): JSON text → DobProblem + AnalysisOptions, exactly.
+// Decoder of the v1 request (docs/api.md): JSON text → DobProblem + AnalysisOptions, exactly.
 //
 // Coefficients are in DESCENDING powers of s on the wire (as MATLAB's tf writes them) and are
 // turned into the ascending core types here. Each coefficient is a number, a string ("1/5",

@@ -1,6 +1,6 @@
 // Encoders of the v1 wire: AnalysisResult → response JSON, Status → RFC 9457 problem details.
 //
-// Response fields (DESIGN.md §4; README "Response"): g_lower (double, null when no finite
+// Response fields (docs/api.md; docs/api.md "Response"): g_lower (double, null when no finite
 // bound), g_lower_exact ({polynomial: integer coefficients in descending powers of g0,
 // primitive, positive leading coefficient, square-free; interval: two decimals that isolate the
 // root; decimal: 30 significant digits}), stable_set ([{from, to}] with to = null for +∞,
@@ -23,7 +23,7 @@ namespace dob {
 
 // The response body for a successful analysis (compact JSON, no trailing newline).
 // `indent` < 0: compact; otherwise pretty-printed with that many spaces.
-// `plots`, when given, becomes the "plots" member (columns t, x, y per curve; README "Plots").
+// `plots`, when given, becomes the "plots" member (columns t, x, y per curve; docs/api.md "Plots").
 // The exact forms refine every endpoint to 1e-32, which for a root of a high-degree condition
 // takes long, so it runs under `deadline` (the request's, base/deadline.h), looked at
 // inside each refinement and between the parts: DeadlineExceeded (→ 504) once it passes, no

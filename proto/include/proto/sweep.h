@@ -1,4 +1,4 @@
-// The wire of POST /v1/sweep (README "Sweep"): one g-lower request analysed at many values of one
+// The wire of POST /v1/sweep (docs/api.md "Sweep"): one g-lower request analysed at many values of one
 // of its numbers.
 //
 // Request: {"base": <a POST /v1/g-lower body>, "vary": V} with V one of

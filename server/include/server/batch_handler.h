@@ -1,4 +1,4 @@
-// POST /v1/batch and dob-analyze --batch as plain functions (README "Batch"): many g-lower
+// POST /v1/batch and dob-analyze --batch as plain functions (docs/api.md "Batch"): many g-lower
 // requests in one NDJSON body, analysed on a small pool of threads, answered one line per
 // input line in input order (the line format is proto/batch.h's).
 //

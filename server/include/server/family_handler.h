@@ -1,4 +1,4 @@
-// POST /v1/family as a plain function: decode → AnalyzeFamily → encode (README "POST /v1/family").
+// POST /v1/family as a plain function: decode → AnalyzeFamily → encode (docs/api.md "POST /v1/family").
 // Tests call it without sockets; http_server.cc wires it to the route and dob-analyze --family
 // to the CLI. The limits are the service's (ServiceConfig): body size, JSON depth, number and
 // expression text, degree, parameters, deadline.

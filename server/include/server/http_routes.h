@@ -1,5 +1,5 @@
 // The door of dob-server: the route table and every check a request passes before its body is
-// read or any analysis starts (README "Checks at the door"). Plain data and functions that tests
+// read or any analysis starts (docs/api.md "Checks at the door"). Plain data and functions that tests
 // and the raw-HTTP fuzz harness call without sockets; server/src/http_server.cc applies them.
 //
 // Conventions:

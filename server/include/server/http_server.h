@@ -9,7 +9,7 @@
 // only while it runs. So with 1,000 idle or slow connections open the process still has only
 // its workers, its I/O threads and the caller's own.
 //
-// Per request (README "Operations"): one Deadline from its first byte (base/deadline.h),
+// Per request (docs/operations.md): one Deadline from its first byte (base/deadline.h),
 // --deadline-ms for g-lower and family, --batch-deadline-ms for batch and sweep; it is
 // cancelled when the client goes away, so the analysis stops at its next check. Keep-alive and
 // pipelining: requests on a connection are answered one at a time, in order. Each answer is one

@@ -1,4 +1,4 @@
-// Operating dob-server (README "Operations"): the transport's limits and timeouts, overload,
+// Operating dob-server (docs/operations.md): the transport's limits and timeouts, overload,
 // readiness, metrics, CORS, request ids. Everything here is plain data and functions that tests
 // call without sockets; server/src/http_server.cc applies them to every connection and request.
 //

@@ -1,4 +1,4 @@
-// POST /v1/sweep as a plain function (README "Sweep"; the wire is proto/sweep.h): one g-lower
+// POST /v1/sweep as a plain function (docs/api.md "Sweep"; the wire is proto/sweep.h): one g-lower
 // request analysed at every value of a grid or list for one of its numbers.
 //
 // Inputs: the body and the service's limits. The body is bounded by DecodeLimits (413 beyond);

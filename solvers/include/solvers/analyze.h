@@ -1,6 +1,6 @@
 // Analyze(): the one entry point from a DOb problem to its robustly stable bandwidths.
 //
-// For each loop (inner P_i, outer P_o; DESIGN.md §2) it builds the family, splits off the
+// For each loop (inner P_i, outer P_o; docs/ARCHITECTURE.md §3) it builds the family, splits off the
 // factor every member shares, classifies the structure and computes the exact set of g0 > 0
 // for which every member is Hurwitz; g_lower of a loop is the left end of the unbounded part
 // of that set. The design's set is the intersection over the loops in `require`.
@@ -129,7 +129,7 @@ struct AnalysisResult {
 };
 
 // Validates the problem (ValidateProblem) and options, then analyses both loops.
-// Cost for the paper's interval example: well under a millisecond (see README benchmarks).
+// Cost for the paper's interval example: well under a millisecond (docs/performance.md).
 StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOptions& options);
 
 }  // namespace dob

@@ -2,7 +2,7 @@
 // condition polynomials, decide one rational sample per gap, then each critical point.
 //
 // A set whose membership can only change where one of the conditions vanishes is a finite
-// union of open intervals with endpoints among the conditions' roots (DESIGN.md §2). The caller
+// union of open intervals with endpoints among the conditions' roots (docs/ARCHITECTURE.md §3). The caller
 // says how to decide a gap sample (exactly) and what a critical point is: outside the set for
 // certain, or in it exactly when both neighbouring gaps are. The vanishing conditions become the
 // evidence of each endpoint.

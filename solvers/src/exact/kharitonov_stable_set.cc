@@ -214,7 +214,7 @@ StatusOr<KharitonovStableSetResult> KharitonovStableSet(const PolynomialFamily& 
           [&](const Rational& g) -> StatusOr<bool> {
             return single_piece ? single_piece->AllKharitonovHurwitz(g) : AllKharitonovHurwitz(form, family.parameters, g);
           },
-          // A vanishing condition of the point's own piece makes it unstable (DESIGN.md §2).
+          // A vanishing condition of the point's own piece makes it unstable (docs/ARCHITECTURE.md §3).
           [&](const AlgebraicNumber& g, const std::vector<int>& vanishing) -> StatusOr<PointVerdict> {
             return relevant(g, vanishing).empty() ? PointVerdict::kLikeNeighbours : PointVerdict::kOutside;
           },

@@ -1,5 +1,5 @@
 // The exact Edge-theorem stable set, checked against independent derivations: the defining
-// polynomials of DESIGN.md §6 (bisection in long double), exact Hurwitz tests of vertices and of
+// polynomials of docs/ARCHITECTURE.md §7 (bisection in long double), exact Hurwitz tests of vertices and of
 // sampled edge members at bandwidths just below and above each bound, and hand-made families.
 #include "solvers/exact/edge_stable_set.h"
 
@@ -67,7 +67,7 @@ Rational Near(double x, double relative) { return Rational(x * (1 + relative)); 
 
 using testing::AnalyzeOk;
 
-// DESIGN.md §6: outer bound = the only positive root of 397842g⁴ − 47612693g³ − 2923512497g²
+// docs/ARCHITECTURE.md §7: outer bound = the only positive root of 397842g⁴ − 47612693g³ − 2923512497g²
 // − 10987626990g − 9301059900 (the paper prints 166); inner = 2nd positive root of
 // 464g³ + 31111g² − 3439710g + 1391175, inner set (0, 0.18384…) ∪ (58.594…, ∞)
 // (../shared/reference/paper_cases.json).
@@ -113,7 +113,7 @@ TEST(EdgeStableSetPaperTest, BoundsSeparateStableFromUnstableMembers) {
 }
 
 // Kharitonov on the interval hull of the affine family is only sufficient: no finite bound for
-// the paper (DESIGN.md §6; the printed 925 is not reproduced).
+// the paper (docs/ARCHITECTURE.md §7; the printed 925 is not reproduced).
 TEST(EdgeStableSetPaperTest, KharitonovOnTheHullIsConservative) {
   AnalysisResult hull = AnalyzeOk(testing::PaperProblem(true), Method::kKharitonov);
   EXPECT_TRUE(hull.outer.found.conservative);
@@ -211,7 +211,7 @@ TEST(EdgeStableSetTest, BoundSetInsideAnEdgeNotAtAVertex) {
 namespace dob {
 namespace {
 
-// A second-order DOb makes the known-numerator paper plant an affine family (DESIGN.md §2). Its
+// A second-order DOb makes the known-numerator paper plant an affine family (docs/ARCHITECTURE.md §3). Its
 // bound is checked like the paper's: members sampled just below and above it. The custom filter
 // denominator [2] is the binomial (s + g0)²; [1] (s² + g0·s + g0²) is another filter.
 TEST(EdgeStableSetTest, HigherOrderDobFilters) {

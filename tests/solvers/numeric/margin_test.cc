@@ -1,5 +1,5 @@
 // Tests of solvers/numeric/margin.h. Expected values: closed forms (quadratics, the degree-drop cap
-// 41/39 and 46/39 of DESIGN.md §2), the paper's bounds (reference.h), and the exact path — the
+// 41/39 and 46/39 of docs/ARCHITECTURE.md §3), the paper's bounds (reference.h), and the exact path — the
 // margin of a family is where the exact stable set in a free scale factor g ends
 // (AnalyzeFamily on c + g·h·t, t ∈ [−1, 1]), an independent algorithm (Sturm sequences and
 // resultants over Q, no floating point, no zero exclusion).
@@ -168,7 +168,7 @@ TEST(RobustnessMarginTest, RandomAffineFamiliesAgainstTheExactPath) {
   EXPECT_GE(compared, 8);
 }
 
-// The paper's loops (DESIGN.md §2): ρ crosses 1 at g_lower and saturates at the degree-drop cap
+// The paper's loops (docs/ARCHITECTURE.md §3): ρ crosses 1 at g_lower and saturates at the degree-drop cap
 // — α₂ ∈ [1/5, 8] leads the inner loop (41/10 ± 39/10: 41/39) and α₂ + 1/2 the outer (46/39).
 TEST(RobustnessMarginTest, PaperMarginCrossesOneAtTheBoundAndSaturates) {
   const DobLoops loops = BuildLoopFamilies(testing::PaperProblem());

@@ -1,5 +1,5 @@
 // Tests of solvers/numeric/min_g0.h: NLopt and Ipopt on the least robustly stable g0 of the paper's
-// loops agree with the exact values (reference.h, DESIGN.md §6) and with each other.
+// loops agree with the exact values (reference.h, docs/ARCHITECTURE.md §7) and with each other.
 #include "solvers/numeric/min_g0.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Tests of solvers/numeric/plots.h on the paper's interval case: the curves' shapes follow from the
 // theory (Mikhailov's quadrant order for a Hurwitz member, Z(ω) outside the unit square above
-// g_lower, ρ crossing 1 at g_lower and capped by 41/39 and 46/39 — DESIGN.md §2), never from the
+// g_lower, ρ crossing 1 at g_lower and capped by 41/39 and 46/39 — docs/ARCHITECTURE.md §3), never from the
 // program's own numbers.
 #include "solvers/numeric/plots.h"
 

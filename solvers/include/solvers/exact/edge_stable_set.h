@@ -1,7 +1,7 @@
 // The exact set of g0 > 0 for which every member of an affine family is Hurwitz, by the Edge
 // theorem (Theorem 3.3): the family is stable iff every edge of the parameter box is.
 //
-// Method (DESIGN.md §2). A vertex is a polynomial in g0; its stable set follows from its
+// Method (docs/ARCHITECTURE.md §3). A vertex is a polynomial in g0; its stable set follows from its
 // constant coefficient, leading coefficient and Hurwitz determinant Δ_{n−1}. Along an edge
 // p_κ = p_a + κ(p_b − p_a), κ ∈ [0, 1], with both vertices Hurwitz, a root reaches the imaginary
 // axis iff D(g0, κ) = Δ_{n−1}(p_κ) vanishes for some κ ∈ [0, 1] (the end coefficients are affine

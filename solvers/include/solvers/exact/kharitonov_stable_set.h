@@ -1,7 +1,7 @@
 // The exact set of g0 > 0 for which the interval hull of a family is Hurwitz for every member,
 // by Kharitonov's theorem (eq. 3.15) with g0-dependent coefficient bounds.
 //
-// Method (DESIGN.md §2): the bounds lo_k(g0), hi_k(g0) are polynomial in g0 on each piece of
+// Method (docs/ARCHITECTURE.md §3): the bounds lo_k(g0), hi_k(g0) are polynomial in g0 on each piece of
 // the g0 axis where no parameter multiplier changes sign; on each piece, each of the four
 // Kharitonov polynomials can only gain or lose stability where its constant coefficient, its
 // leading coefficient or its Hurwitz determinant Δ_{n−1} vanishes (Orlando: Δ_{n−1} = 0 iff two

@@ -1,6 +1,6 @@
 // Sets of DOb bandwidths g0 > 0, as finite unions of open intervals with algebraic endpoints.
 //
-// The robustly stable set of a loop is open (DESIGN.md §2), so it is held as disjoint open
+// The robustly stable set of a loop is open (docs/ARCHITECTURE.md §3), so it is held as disjoint open
 // intervals in increasing order; `to` absent means +∞, a `from` of 0 means the interval reaches
 // down to g0 → 0⁺. Each finite endpoint carries the conditions that vanish there (evidence).
 #pragma once

@@ -105,7 +105,7 @@ StatusOr<OptimumResult> MinimizeNlopt(const BoxProblem& problem, const Optimizer
 // that mean Ipopt could not run (Invalid_Option, Invalid_Problem_Definition, the exception and
 // memory ones, Internal_Error) are an Internal Status; every other one is a result, named in
 // `message` (e.g. Infeasible_Problem_Detected with feasible = false).
-// Concurrency: Ipopt 3.11 is not safe to run concurrently (DESIGN.md §5), so the whole
+// Concurrency: Ipopt 3.11 is not safe to run concurrently (docs/ARCHITECTURE.md §6), so the whole
 // lifetime of each solve (create the IpoptApplication → Initialize → OptimizeTNLP → destroy)
 // runs behind ONE process-wide mutex. Concurrent calls are correct but sequential.
 // Deadline and budget: deadline.expired() once per Ipopt iteration (intermediate callback),
