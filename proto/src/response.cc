@@ -347,6 +347,8 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
   }
   out["warnings"] = r.warnings;
   out["hints"] = r.hints;
+  out["as_read"] = json{{"plant", r.as_read.plant}, {"nominal", r.as_read.nominal}, {"controller", r.as_read.controller},
+                        {"dob", r.as_read.dob}};
   out["summary"] = r.Summary(r.g_lower && !r.numeric ? &writer.Refined(r.g_lower->value) : nullptr);
   out["elapsed_ms"] = r.elapsed_ms;
   if (!writer.Check(kStage)) return writer.status();

@@ -370,6 +370,8 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   AnalysisResult r;
   r.require = problem.require;
   r.warnings = loops.warnings;
+  for (auto& w : ReadingWarnings(problem)) r.warnings.push_back(std::move(w));
+  r.as_read = AsRead(problem);
   const StableSetMethodOptions method_options{options.limits, options.numeric, deadline};
   DOB_ASSIGN_OR_RETURN(r.inner, AnalyzeLoop(loops.inner, loops, problem, options.method, method_options));
   DOB_ASSIGN_OR_RETURN(r.outer, AnalyzeLoop(loops.outer, loops, problem, options.method, method_options));

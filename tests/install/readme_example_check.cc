@@ -2,7 +2,8 @@
 // same value, else 1 with the first difference on stderr. Each file holds one JSON document or
 // NDJSON (one document per line; then line i is checked against line i, and the counts must
 // agree). Objects are compared by the keys EXPECTED shows (a README answer is shortened); arrays
-// element by element, with the same length; numbers, strings, booleans and null exactly.
+// element by element, with the same length; numbers, strings, booleans and null exactly, but for
+// elapsed_ms, which only has to be there.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -39,6 +40,7 @@ std::string Difference(const Json& expected, const Json& actual, const std::stri
     if (!actual.is_object()) return where + ": not an object";
     for (const auto& [key, value] : expected.items()) {
       if (!actual.contains(key)) return where + "/" + key + ": missing";
+      if (key == "elapsed_ms") continue;  // a time, different in every run: present is enough
       std::string d = Difference(value, actual.at(key), where + "/" + key);
       if (!d.empty()) return d;
     }

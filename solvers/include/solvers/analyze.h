@@ -15,6 +15,7 @@
 
 #include "core/family.h"
 #include "core/model.h"
+#include "core/reading.h"
 #include "base/deadline.h"
 #include "solvers/numeric/margin.h"
 #include "solvers/numeric/min_g0.h"
@@ -99,7 +100,8 @@ struct AnalysisResult {
   StableSetInG0 set;                 // intersection over the required loops
   std::optional<Boundary> g_lower;   // of that intersection
   LoopAnalysis inner, outer;
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;  // the loops' (realisability, a reduced controller) and the reading's
+  ProblemAsRead as_read;             // the model as read (core/reading.h)
   std::vector<AnalysisAtG0> at_g0;   // one per AnalysisOptions::at_g0, in order
   std::vector<MarginAtG0> margins;   // one per AnalysisOptions::margins_g0, in order
   // Method kNumeric: the intersection over the required loops, numerically (then `set` and
