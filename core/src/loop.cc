@@ -46,14 +46,17 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
   return out;
 }
 
-// `p` is the characteristic polynomial divided by the monic `known` factor already.
-LoopFamily Finish(Loop loop, const Polynomial& known, MultiPolynomial p, const std::vector<UncertainParameter>& parameters) {
+// `p` is the characteristic polynomial divided by the monic `known` factor already;
+// `known_hurwitz` says whether `known` is Hurwitz.
+LoopFamily Finish(Loop loop, const Polynomial& known, bool known_hurwitz, MultiPolynomial p,
+                  const std::vector<UncertainParameter>& parameters) {
   CommonFactorSplit split = SplitCommonFactor(PolynomialFamily::FromPolynomial(std::move(p), parameters));
   LoopFamily f;
   f.loop = loop;
   f.common_factor = known * split.factor;
-  // The whole shared factor: `known` (e.g. Nn when N = Nn) can hold a right-half-plane root too.
-  f.common_factor_hurwitz = IsHurwitz(f.common_factor);
+  // The whole shared factor (a product is Hurwitz iff its factors are): `known` (e.g. Nn when
+  // N = Nn) can hold a right-half-plane root too.
+  f.common_factor_hurwitz = known_hurwitz && IsHurwitz(split.factor);
   f.reduced = std::move(split.rest);
   return f;
 }
@@ -127,8 +130,9 @@ DobLoops BuildLoopFamilies(const DobProblem& problem) {
   MultiPolynomial inner = nn * plant.denominator * (qd - qn) + pn * dn * qn;
   MultiPolynomial outer =
       in_s(out.controller.denominator) * inner + pn * in_s(problem.nominal.numerator * out.controller.numerator) * qd;
-  out.inner = Finish(Loop::kInner, known, std::move(inner), plant.parameters);
-  out.outer = Finish(Loop::kOuter, known, std::move(outer), plant.parameters);
+  const bool known_hurwitz = known.degree() < 1 || IsHurwitz(known);
+  out.inner = Finish(Loop::kInner, known, known_hurwitz, std::move(inner), plant.parameters);
+  out.outer = Finish(Loop::kOuter, known, known_hurwitz, std::move(outer), plant.parameters);
   return out;
 }
 

@@ -28,29 +28,37 @@ json ObjectFor(std::size_t keys) {
   return out;
 }
 
+// Appends a member the object does not have yet. ordered_json's operator[] first looks for the
+// key among the members already there (a linear scan), which is needless for a response built
+// once, member by member, each key written once.
+void Put(json& object, const char* key, json value) {
+  auto& members = static_cast<std::vector<std::pair<const std::string, json>>&>(object.get_ref<json::object_t&>());
+  members.emplace_back(key, std::move(value));
+}
+
 json ConditionJson(const BoundaryCondition& c) {
   using Source = BoundaryCondition::Source;
   const char* kind = c.kind == BoundaryCondition::Kind::kConstantTerm         ? "constant_coefficient"
                      : c.kind == BoundaryCondition::Kind::kLeadingCoefficient ? "leading_coefficient"
                                                                               : "hurwitz_determinant";
   json out = ObjectFor(11);
-  out["loop"] = c.loop ? json(LoopName(*c.loop)) : json(nullptr);  // Analyze sets it on every condition
-  out["source"] = c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge";
+  Put(out, "loop", c.loop ? json(LoopName(*c.loop)) : json(nullptr));  // Analyze sets it on every condition
+  Put(out, "source", c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge");
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
   if (c.source != Source::kKharitonov) {
     json fixed = json::object();
     for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);
-    out["parameters"] = std::move(fixed);  // the parameters held at a bound (exact)
+    Put(out, "parameters", std::move(fixed));  // the parameters held at a bound (exact)
   }
   if (c.source == Source::kEdge) {
-    out["varying"] = c.varying;
-    out["kappa"] = c.kappa ? json(*c.kappa) : json(nullptr);  // numeric position on the edge
-    out["whole_edge"] = c.whole_edge;
+    Put(out, "varying", c.varying);
+    Put(out, "kappa", c.kappa ? json(*c.kappa) : json(nullptr));  // numeric position on the edge
+    Put(out, "whole_edge", c.whole_edge);
   }
-  out["condition"] = kind;
-  out["order"] = c.order;
+  Put(out, "condition", kind);
+  Put(out, "order", c.order);
   if (c.omega) out["omega"] = *c.omega;  // numeric crossing frequency at g_lower
-  out["description"] = c.Describe();
+  Put(out, "description", c.Describe());
   return out;
 }
 
@@ -93,10 +101,10 @@ class ResponseWriter {
       Forms from = ExactForms(iv.from.value);
       std::optional<Forms> to;
       if (iv.to) to = ExactForms(iv.to->value);
-      e["from"] = from.value;
-      e["to"] = to ? json(to->value) : json(nullptr);
-      e["from_exact"] = std::move(from.exact);
-      e["to_exact"] = to ? std::move(to->exact) : json(nullptr);
+      Put(e, "from", from.value);
+      Put(e, "to", to ? json(to->value) : json(nullptr));
+      Put(e, "from_exact", std::move(from.exact));
+      Put(e, "to_exact", to ? std::move(to->exact) : json(nullptr));
       out.push_back(std::move(e));
     }
     return out;
@@ -105,9 +113,9 @@ class ResponseWriter {
   void PutLowerBound(json& out, const Boundary* g_lower) {  // nullptr: no finite bound
     std::optional<Forms> forms;
     if (g_lower) forms = ExactForms(g_lower->value);
-    out["g_lower"] = forms ? json(forms->value) : json(nullptr);
-    out["g_lower_exact"] = forms ? std::move(forms->exact) : json(nullptr);
-    out["limited_by"] = g_lower ? ConditionsJson(g_lower->conditions) : json::array();
+    Put(out, "g_lower", forms ? json(forms->value) : json(nullptr));
+    Put(out, "g_lower_exact", forms ? std::move(forms->exact) : json(nullptr));
+    Put(out, "limited_by", g_lower ? ConditionsJson(g_lower->conditions) : json::array());
   }
 
   json LoopJson(const LoopAnalysis& l);
@@ -150,8 +158,8 @@ json FrequencyJson(const Margin& m) {
 
 // Whether the answer decides, and what its set is: beside "exact" and "conservative".
 void PutStanding(json& out, SetStanding standing, bool decided, const std::string& undecided_reason) {
-  out["stable_set_is"] = SetStandingName(standing);
-  out["decided"] = decided;
+  Put(out, "stable_set_is", SetStandingName(standing));
+  Put(out, "decided", decided);
   if (!decided) out["undecided_reason"] = undecided_reason;
 }
 
@@ -159,54 +167,54 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
   json out = ObjectFor(24);
   if (const NumericDetails* numeric = l.found.numeric()) {
     const NumericBound& n = numeric->bound;
-    out["g_lower"] = n.g_lower ? json(*n.g_lower) : json(nullptr);
-    out["g_lower_exact"] = nullptr;
-    out["limited_by"] = json::array();
+    Put(out, "g_lower", n.g_lower ? json(*n.g_lower) : json(nullptr));
+    Put(out, "g_lower_exact", nullptr);
+    Put(out, "limited_by", json::array());
     if (n.g_lower && *n.g_lower > 0) {
       out["limited_by"].push_back(json{{"cause", MarginCauseName(n.at_g_lower.cause)}, {"omega", FrequencyJson(n.at_g_lower)}});
     }
-    out["stable_set"] = NumericSetJson(n.stable_set);
-    out["numeric"] = json{{"tolerance", n.tolerance}, {"margin_evaluations", n.margin_evaluations}};
+    Put(out, "stable_set", NumericSetJson(n.stable_set));
+    Put(out, "numeric", json{{"tolerance", n.tolerance}, {"margin_evaluations", n.margin_evaluations}});
   } else {
     PutLowerBound(out, l.found.set.LowerBound());
-    out["stable_set"] = StableSetJson(l.found.set);
+    Put(out, "stable_set", StableSetJson(l.found.set));
   }
-  out["structure"] = FamilyStructureName(l.structure);
-  out["method"] = MethodName(l.found.method);
-  out["exact"] = l.found.exact;
-  out["conservative"] = l.found.conservative;
+  Put(out, "structure", FamilyStructureName(l.structure));
+  Put(out, "method", MethodName(l.found.method));
+  Put(out, "exact", l.found.exact);
+  Put(out, "conservative", l.found.conservative);
   PutStanding(out, l.standing(), l.decided, l.undecided_reason);
-  out["degree"] = l.family.degree();
+  Put(out, "degree", l.family.degree());
   json coefficients = json::array();
   const std::vector<std::string> names = VariableNames(l.family);
   for (int k = l.family.degree(); k >= 0; --k) {
     coefficients.push_back(l.family.coefficients[static_cast<std::size_t>(k)].ToString(names));
   }
-  out["characteristic_polynomial"] = std::move(coefficients);  // descending powers of s
+  Put(out, "characteristic_polynomial", std::move(coefficients));  // descending powers of s
   json parameters = json::array();
   for (const auto& p : l.family.parameters) {
     json parameter = ObjectFor(3);
-    parameter["name"] = p.name;
-    parameter["origin"] = p.origin;
+    Put(parameter, "name", p.name);
+    Put(parameter, "origin", p.origin);
     json interval = json::array();
     interval.push_back(ToString(p.lo));
     interval.push_back(ToString(p.hi));
-    parameter["interval"] = std::move(interval);
+    Put(parameter, "interval", std::move(interval));
     parameters.push_back(std::move(parameter));
   }
-  out["parameters"] = std::move(parameters);
+  Put(out, "parameters", std::move(parameters));
   json factor = json::array();
   for (int k = l.common_factor.degree(); k >= 0; --k) factor.push_back(ToString(l.common_factor.coefficient(k)));
   json common_factor = ObjectFor(2);
-  common_factor["polynomial"] = std::move(factor);
-  common_factor["hurwitz"] = l.common_factor_hurwitz;
-  out["common_factor"] = std::move(common_factor);
-  out["critical_points"] = l.found.critical_points;
+  Put(common_factor, "polynomial", std::move(factor));
+  Put(common_factor, "hurwitz", l.common_factor_hurwitz);
+  Put(out, "common_factor", std::move(common_factor));
+  Put(out, "critical_points", l.found.critical_points);
   if (const auto* edge = std::get_if<EdgeDetails>(&l.found.details)) {
-    out["vertices"] = edge->vertices;
-    out["edges"] = edge->edges;
+    Put(out, "vertices", edge->vertices);
+    Put(out, "edges", edge->edges);
   }
-  out["notes"] = l.notes;
+  Put(out, "notes", l.notes);
   if (!l.cross_check.empty() || !l.cross_check_note.empty()) {
     json checks = json::array();
     for (const auto& c : l.cross_check) {
@@ -216,7 +224,7 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
                             {"converged", c.converged},
                             {"message", c.message}});
     }
-    out["cross_check"] = json{{"numeric", true}, {"results", std::move(checks)}, {"note", l.cross_check_note.empty() ? json(nullptr) : json(l.cross_check_note)}};
+    Put(out, "cross_check", json{{"numeric", true}, {"results", std::move(checks)}, {"note", l.cross_check_note.empty() ? json(nullptr) : json(l.cross_check_note)}});
   }
   return out;
 }
@@ -238,7 +246,7 @@ json WitnessJson(const Witness& w) {
 json LoopAtJson(const LoopAtG0& l) {
   json out{{"robustly_stable", l.robustly_stable ? json(*l.robustly_stable) : json(nullptr)}};  // null: not decided
   if (l.robustly_stable != true) {
-    out["witness"] = l.witness ? WitnessJson(*l.witness) : json(nullptr);
+    Put(out, "witness", l.witness ? WitnessJson(*l.witness) : json(nullptr));
     if (!l.reason.empty()) out["reason"] = l.reason;
   }
   return out;
@@ -257,9 +265,9 @@ json CurvesJson(const std::vector<PlotCurve>& curves) {
     }
     json e{{"loop", LoopName(c.loop)}, {"kind", c.kind}, {"member", c.member}};
     if (c.kind != "margin") e["g0"] = c.g0;
-    e["t"] = std::move(t);
-    e["x"] = std::move(x);
-    e["y"] = std::move(y);
+    Put(e, "t", std::move(t));
+    Put(e, "x", std::move(x));
+    Put(e, "y", std::move(y));
     out.push_back(std::move(e));
   }
   return out;
@@ -299,25 +307,25 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
   if (!writer.Check(kStage)) return writer.status();
   json out = ObjectFor(20);
   if (r.numeric) {
-    out["g_lower"] = r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr);
-    out["g_lower_exact"] = nullptr;
-    out["stable_set"] = NumericSetJson(r.numeric->intervals);
+    Put(out, "g_lower", r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr));
+    Put(out, "g_lower_exact", nullptr);
+    Put(out, "stable_set", NumericSetJson(r.numeric->intervals));
   } else {
     writer.PutLowerBound(out, r.g_lower ? &*r.g_lower : nullptr);
-    out["stable_set"] = writer.StableSetJson(r.set);
+    Put(out, "stable_set", writer.StableSetJson(r.set));
   }
   json require = json::array();
   for (Loop l : r.require) require.push_back(LoopName(l));
-  out["require"] = std::move(require);
-  out["exact"] = r.exact();
-  out["conservative"] = r.conservative();
+  Put(out, "require", std::move(require));
+  Put(out, "exact", r.exact());
+  Put(out, "conservative", r.conservative());
   PutStanding(out, r.standing(), r.decided, r.undecided_reason);
   json loops = ObjectFor(2);
-  loops["inner"] = writer.LoopJson(r.inner);
+  Put(loops, "inner", writer.LoopJson(r.inner));
   if (!writer.Check(kStage)) return writer.status();
-  loops["outer"] = writer.LoopJson(r.outer);
+  Put(loops, "outer", writer.LoopJson(r.outer));
   if (!writer.Check(kStage)) return writer.status();
-  out["loops"] = std::move(loops);
+  Put(out, "loops", std::move(loops));
   if (!r.at_g0.empty()) {
     json at = json::array();
     for (const auto& a : r.at_g0) {
@@ -338,19 +346,19 @@ StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const 
                              {"causes", json{{"inner", MarginCauseName(m.inner.cause)}, {"outer", MarginCauseName(m.outer.cause)}}},
                              {"frequencies", json{{"inner", FrequencyJson(m.inner)}, {"outer", FrequencyJson(m.outer)}}}});
     }
-    out["margins"] = std::move(margins);
-    out["margins_numeric"] = true;
+    Put(out, "margins", std::move(margins));
+    Put(out, "margins_numeric", true);
   }
   if (plots) {
     if (!writer.Check(kStage)) return writer.status();
-    out["plots"] = PlotsJson(r, *plots);
+    Put(out, "plots", PlotsJson(r, *plots));
   }
-  out["warnings"] = r.warnings;
-  out["hints"] = r.hints;
+  Put(out, "warnings", r.warnings);
+  Put(out, "hints", r.hints);
   out["as_read"] = json{{"plant", r.as_read.plant}, {"nominal", r.as_read.nominal}, {"controller", r.as_read.controller},
                         {"dob", r.as_read.dob}};
-  out["summary"] = r.Summary(r.g_lower && !r.numeric ? &writer.Refined(r.g_lower->value) : nullptr);
-  out["elapsed_ms"] = r.elapsed_ms;
+  Put(out, "summary", r.Summary(r.g_lower && !r.numeric ? &writer.Refined(r.g_lower->value) : nullptr));
+  Put(out, "elapsed_ms", r.elapsed_ms);
   if (!writer.Check(kStage)) return writer.status();
   return out.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }

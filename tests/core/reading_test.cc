@@ -35,6 +35,14 @@ TEST(AsReadTest, FiltersAndExactNumbers) {
   EXPECT_EQ(AsRead(p).dob, "g0^2/(s^2 + 1.4g0 s + g0^2)");
   p.nominal.denominator = Polynomial({Rational(1, 3), -1, 1});  // s^2 - s + 1/3: no finite decimal
   EXPECT_EQ(AsRead(p).nominal, "(s + 9)/(s^2 - s + 1/3)");
+  // Decimals, small and beyond a machine integer, each exact: -3/40 = -0.075, 1/2^70, 10^30 + 1/4.
+  const Rational big = Rational(Integer("1000000000000000000000000000000")) + Rational(1, 4);
+  Rational tiny(1);
+  mpz_mul_2exp(tiny.get_den_mpz_t(), tiny.get_den_mpz_t(), 70);
+  p.nominal.numerator = Polynomial({Rational(-3, 40), tiny, big});
+  EXPECT_EQ(AsRead(p).nominal,
+            "(1000000000000000000000000000000.25s^2 + 0.0000000000000000000008470329472543003390683225006796419620513916015625s"
+            " - 0.075)/(s^2 - s + 1/3)");
 }
 
 TEST(ReadingWarningsTest, NominalOutsideThePlantsInterval) {
