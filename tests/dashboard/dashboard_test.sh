@@ -120,9 +120,20 @@ g=$(text_of "$dom" g-lower)
 [[ "$g" == 165.18170941287* ]] || fail "affine: #g-lower shows '$g', want 165.18170941287…"
 n=$(curves_in "$dom" z); (( n >= 6 )) || fail "affine: $n zero-exclusion curves, want 6"
 
+# r*(ω) spanning decades (the interval example with dob.order 2, an affine family, and kp 30: up to
+# ~1e8) gets a log axis that still shows the line r* = 1; the paper's case keeps its linear ρ axis.
+wide='{"plant":{"numerator":[1,9],"denominator":[[0.2,8],[3,15],[12,32]]},"nominal":{"numerator":[1,9],"denominator":[1,8,20]},"controller":{"pid":{"kp":30,"ki":30,"kd":0.5}},"dob":{"order":2}}'
+urlencode() { printf '%s' "$1" | sed 's/\[/%5B/g; s/\]/%5D/g; s/{/%7B/g; s/}/%7D/g; s/"/%22/g; s/,/%2C/g; s/:/%3A/g'; }
+dom=$(dump "$base/?request=$(urlencode "$wide")")
+awk '/id="z"/ {inside = 1} inside && /^<svg/ {print; exit}' <<<"$dom" | grep -q 'data-y-scale="log"' ||
+  fail "wide: the zero-exclusion plot has no log y axis: $(awk '/id="z"/ {inside = 1} inside && /^<svg/ {print; exit}' <<<"$dom" | head -c 200)"
+n=$(count_in "$dom" z line ref); (( n == 1 )) || fail "wide: no line r* = 1 in the zero-exclusion plot"
+dom=$(dump "$base/?run=paper")
+awk '/id="margin"/ {inside = 1} inside && /^<svg/ {print; exit}' <<<"$dom" | grep -q 'data-y-scale="lin"' ||
+  fail "paper: the margin plot's y axis is no longer linear"
+
 # Kharitonov on the affine hull finds no bound: the headline says "not decided", never "none".
 hull='{"plant":{"numerator":[[0.2,3],[6,13]],"denominator":[[0.2,8],[3,15],[12,32]]},"nominal":{"numerator":[1,9],"denominator":[1,8,20]},"controller":{"pid":{"kp":10,"ki":30,"kd":0.5}},"method":"kharitonov"}'
-urlencode() { printf '%s' "$1" | sed 's/\[/%5B/g; s/\]/%5D/g; s/{/%7B/g; s/}/%7D/g; s/"/%22/g; s/,/%2C/g; s/:/%3A/g'; }
 dom=$(dump "$base/?request=$(urlencode "$hull")")
 g=$(text_of "$dom" g-lower)
 [[ "$g" == "not decided"* ]] || fail "hull: #g-lower shows '$g', want 'not decided…'"
