@@ -51,19 +51,34 @@ int NominalRelativeDegree(const NominalModel& nominal) {
   return nominal.denominator.degree() - nominal.numerator.degree();
 }
 
+Status CheckWrittenDegree(const UncertainPolynomial& u, const std::string& field) {
+  if (u.ascending.empty()) return InvalidArgument("the coefficient list is empty", field);
+  const CoefficientRange& lead = u.ascending.back();
+  if (lead.lo != 0 || lead.hi != 0) return Status::Ok();
+  const bool all_zero = std::all_of(u.ascending.begin(), u.ascending.end(),
+                                    [](const CoefficientRange& c) { return c.lo == 0 && c.hi == 0; });
+  if (all_zero) return InvalidArgument("the polynomial is zero", field);
+  return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
+                         CoefficientPointer(field, u.degree(), u.degree()));
+}
+
+StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& field, const std::string& why_exact) {
+  for (int k = 0; k <= u.degree(); ++k) {
+    if (!u.ascending[static_cast<std::size_t>(k)].is_exact()) {
+      return InvalidArgument("an interval is not allowed here: " + why_exact, CoefficientPointer(field, u.degree(), k));
+    }
+  }
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(u, field));
+  std::vector<Rational> a;
+  a.reserve(u.ascending.size());
+  for (auto& c : u.ascending) a.push_back(std::move(c.lo));
+  return Polynomial(std::move(a));
+}
+
 Status ValidateProblem(const DobProblem& p, const ProblemLimits& limits) {
   DOB_RETURN_IF_ERROR(limits.Validate());
-  const auto check_plant = [](const UncertainPolynomial& u, const std::string& base) -> Status {
-    if (u.ascending.empty()) return InvalidArgument("the coefficient list is empty", base);
-    const CoefficientRange& lead = u.ascending.back();
-    if (lead.lo == 0 && lead.hi == 0) {
-      return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
-                             CoefficientPointer(base, u.degree(), u.degree()));
-    }
-    return Status::Ok();
-  };
-  DOB_RETURN_IF_ERROR(check_plant(p.plant.numerator, "/plant/numerator"));
-  DOB_RETURN_IF_ERROR(check_plant(p.plant.denominator, "/plant/denominator"));
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.numerator, "/plant/numerator"));
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.denominator, "/plant/denominator"));
   if (p.nominal.numerator.is_zero()) return InvalidArgument("the nominal numerator is zero", "/nominal/numerator");
   if (p.nominal.denominator.is_zero()) return InvalidArgument("the nominal denominator is zero", "/nominal/denominator");
   if (p.controller.denominator.is_zero()) {

@@ -212,11 +212,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
     }
   }
   problem.coefficients.assign(descending.rbegin(), descending.rend());
-  if (problem.coefficients.back().is_zero()) {
-    return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
-                           "/coefficients/0");
-  }
-  return request;
+  return request;  // its meaning (a zero leading coefficient, ...) is core/family_problem.h's
 }
 
 StatusOr<FamilyRequest> DecodeFamilyRequest(std::string_view body, const FamilyDecodeLimits& limits,

@@ -3,6 +3,7 @@
 #include "detail/json_fields.h"
 
 #include <algorithm>
+#include <climits>
 #include <initializer_list>
 #include <utility>
 
@@ -52,28 +53,11 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
   return u;
 }
 
-// An exact polynomial (no intervals), with a non-zero leading coefficient.
+// An exact polynomial: read as written, then held to the model's rule (core/model.h ExactPolynomial).
 StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
                                            const char* why_exact, const Deadline& deadline) {
   DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits, deadline));
-  std::vector<Rational> a;
-  a.reserve(u.ascending.size());
-  for (int k = 0; k <= u.degree(); ++k) {
-    CoefficientRange& c = u.ascending[static_cast<std::size_t>(k)];
-    if (!c.is_exact()) {
-      return InvalidArgument(std::string("an interval is not allowed here: ") + why_exact,
-                             pointer + "/" + std::to_string(u.degree() - k));
-    }
-    a.push_back(std::move(c.lo));
-  }
-  const bool leading_zero = a.back() == 0;
-  Polynomial p(std::move(a));
-  if (p.is_zero()) return InvalidArgument("the polynomial is zero", pointer);
-  if (leading_zero) {
-    return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
-                           pointer + "/0");
-  }
-  return p;
+  return ExactPolynomial(std::move(u), pointer, why_exact);
 }
 
 StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
@@ -163,13 +147,14 @@ StatusOr<DobFilter> DecodeDob(const JsonNode& n, const DecodeLimits& limits) {
     if (!dob.denominator.empty()) dob.order = static_cast<int>(dob.denominator.size()) + 1;
     return dob;
   }
-  const std::string allowed = "the DOb order is a positive integer (1 for Q = g0/(s+g0))";
+  // Shape only: a whole number. Its range is the model's rule (core/model.h ValidateProblem); a
+  // value beyond an int is held at the int's end, which that rule refuses with the same message.
+  const std::string allowed = "the DOb order is a whole number (1 for Q = g0/(s+g0))";
   if (order->kind != JsonNode::Kind::kNumber) return InvalidArgument(allowed + ", got " + Kind(*order), "/dob/order");
   StatusOr<Rational> q = ParseRational(order->text);
-  if (!q.ok() || q->get_den() != 1 || *q < 1 || *q > 1000) {
-    return InvalidArgument(allowed + ", got " + order->text, "/dob/order");
-  }
-  dob.order = static_cast<int>(q->get_num().get_si());
+  if (!q.ok() || q->get_den() != 1) return InvalidArgument(allowed + ", got " + order->text, "/dob/order");
+  const Integer& whole = q->get_num();
+  dob.order = whole > INT_MAX ? INT_MAX : whole < INT_MIN ? INT_MIN : static_cast<int>(whole.get_si());
   return dob;
 }
 
@@ -199,18 +184,16 @@ StatusOr<std::optional<int>> DecodePlots(const JsonNode& n, const DecodeLimits& 
   return std::optional<int>(static_cast<int>(v.get_num().get_si()));
 }
 
-// An array of at most 100 bandwidths g0 > 0 (exact numbers).
+// An array of bandwidths (exact numbers). Their meaning — how many, each > 0 — is
+// AnalysisOptions::Validate's (solvers/analyze.h); the body limit bounds the array here.
 StatusOr<std::vector<Rational>> DecodeBandwidths(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
                                                  const Deadline& deadline) {
   DOB_RETURN_IF_ERROR(RequireKind(n, JsonNode::Kind::kArray, pointer, "an array of bandwidths g0 > 0"));
-  if (n.items.size() > 100) return LimitExceeded("at most 100 bandwidths in " + pointer.substr(1), pointer);
   std::vector<Rational> out;
   for (std::size_t i = 0; i < n.items.size(); ++i) {
-    const std::string item = pointer + "/" + std::to_string(i);
     DOB_RETURN_IF_ERROR(deadline.Check(kStage));
-    DOB_ASSIGN_OR_RETURN(Rational g0, DecodeNumber(n.items[i], item, limits.number));
-    if (g0 <= 0) return InvalidArgument("a bandwidth g0 must be positive", item);
-    out.push_back(g0);
+    DOB_ASSIGN_OR_RETURN(Rational g0, DecodeNumber(n.items[i], pointer + "/" + std::to_string(i), limits.number));
+    out.push_back(std::move(g0));
   }
   return out;
 }

@@ -54,7 +54,7 @@ Status AnalysisOptions::Validate() const {
   for (std::size_t i = 0; i < at_g0.size(); ++i) {
     if (at_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", "/at_g0/" + std::to_string(i));
   }
-  if (margins_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in margins.g0", "/margins/g0");
+  if (margins_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in margins/g0", "/margins/g0");
   for (std::size_t i = 0; i < margins_g0.size(); ++i) {
     if (margins_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", "/margins/g0/" + std::to_string(i));
   }

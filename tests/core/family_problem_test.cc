@@ -17,6 +17,11 @@ TEST(ValidateFamilyProblemTest, RefusesWithTheField) {
   const Status zero_lead = ValidateFamilyProblem(Problem({"0", "1", "1"}), limits);
   EXPECT_EQ(zero_lead.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(zero_lead.field(), "/coefficients/0");  // the wire's index: descending
+  // Zero as written, before constants are substituted: q1 − q1 (moved here from the decoder's test).
+  const Status cancelled = ValidateFamilyProblem(Problem({"q1 - q1", "1"}, {{"q1", 0, 1}}), limits);
+  EXPECT_EQ(cancelled.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(cancelled.field(), "/coefficients/0");
+  EXPECT_NE(cancelled.message().find("leading coefficient is zero"), std::string::npos) << cancelled.message();
   const Status backwards = ValidateFamilyProblem(Problem({"1", "q", "1"}, {{"q", 2, 1}}), limits);
   EXPECT_EQ(backwards.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(backwards.field(), "/parameters/q");

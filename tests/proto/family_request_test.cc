@@ -169,8 +169,6 @@ TEST(FamilyRequestTest, BadInputNamesTheField) {
        "got null"},
       {"object coefficient", R"({"coefficients": [1, {"q": 1}]})", StatusCode::kInvalidArgument, "/coefficients/1",
        "got object"},
-      {"zero leading coefficient", R"({"coefficients": ["q1 - q1", 1], "parameters": {"q1": [0, 1]}})",
-       StatusCode::kInvalidArgument, "/coefficients/0", "leading coefficient is zero"},
       {"number exponent above the cap", R"({"coefficients": [1, 1e999]})", StatusCode::kLimitExceeded,
        "/coefficients/1", "exponent"},
   };

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "tests/test_files.h"
 
 #include <fstream>
@@ -150,8 +152,6 @@ TEST(RequestTest, NumericPathFieldErrorsPointAtTheField) {
       {R"(, "margins": [1, 2])", "/margins"},
       {R"(, "margins": {})", "/margins/g0"},              // missing: the pointer of the field wanted
       {R"(, "margins": {"g0": [1], "at": 2})", "/margins/at"},  // unknown: the pointer of the field
-      {R"(, "margins": {"g0": [0]})", "/margins/g0/0"},
-      {R"(, "margins": {"g0": [1, -2]})", "/margins/g0/1"},
       {R"(, "margins": {"g0": "1"})", "/margins/g0"},
       {R"(, "cross_check": 1)", "/cross_check"},
       {R"(, "plots": "yes")", "/plots"},
@@ -166,12 +166,29 @@ TEST(RequestTest, NumericPathFieldErrorsPointAtTheField) {
     EXPECT_EQ(r.status().field(), pointer) << extra << ": " << r.status().message();
     EXPECT_FALSE(r.status().message().empty());
   }
+}
+
+// What the bandwidths mean — each > 0, at most 100 — is checked once, by Analyze
+// (AnalysisOptions::Validate); the decoder reads them as they are and the refusal still names the
+// field.
+TEST(RequestTest, BandwidthMeaningIsAnalyzesWithTheField) {
   std::string many = R"(, "margins": {"g0": [1)";
   for (int i = 0; i < 100; ++i) many += ", 1";
-  StatusOr<GLowerRequest> r = DecodeGLowerRequest(Body(kPid, many + "]}"));
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.status().code(), StatusCode::kLimitExceeded);
-  EXPECT_EQ(r.status().field(), "/margins/g0");
+  const std::vector<std::tuple<std::string, StatusCode, std::string>> cases = {
+      {R"(, "margins": {"g0": [0]})", StatusCode::kInvalidArgument, "/margins/g0/0"},
+      {R"(, "margins": {"g0": [1, -2]})", StatusCode::kInvalidArgument, "/margins/g0/1"},
+      {R"(, "at_g0": [3, 0])", StatusCode::kInvalidArgument, "/at_g0/1"},
+      {many + "]}", StatusCode::kLimitExceeded, "/margins/g0"},
+  };
+  for (const auto& [extra, code, pointer] : cases) {
+    const GLowerRequest r = MustDecode(Body(kPid, extra));
+    AnalysisOptions options;
+    options.at_g0 = r.at_g0;
+    options.margins_g0 = r.margins_g0;
+    const Status s = Analyze(r.problem, options).status();
+    EXPECT_EQ(s.code(), code) << extra << ": " << s.message();
+    EXPECT_EQ(s.field(), pointer) << extra << ": " << s.message();
+  }
 }
 
 TEST(RequestTest, RequireDecoding) {
