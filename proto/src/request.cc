@@ -232,17 +232,17 @@ StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLi
     DOB_ASSIGN_OR_RETURN(r.problem.dob, DecodeDob(*dob, limits));
   }
   if (const JsonNode* method = root.Find("method")) {
-    DOB_ASSIGN_OR_RETURN(r.method, DecodeMethod(*method));
+    DOB_ASSIGN_OR_RETURN(r.options.method, DecodeMethod(*method));
   }
   if (const JsonNode* require = root.Find("require")) {
     DOB_ASSIGN_OR_RETURN(r.problem.require, DecodeRequire(*require));
   }
   if (const JsonNode* at = root.Find("at_g0")) {
-    DOB_ASSIGN_OR_RETURN(r.at_g0, DecodeBandwidths(*at, "/at_g0", limits, deadline));
+    DOB_ASSIGN_OR_RETURN(r.options.at_g0, DecodeBandwidths(*at, "/at_g0", limits, deadline));
   }
   if (const JsonNode* cross = root.Find("cross_check")) {
     if (cross->kind != JsonNode::Kind::kBool) return InvalidArgument("expected true or false", "/cross_check");
-    r.cross_check = cross->boolean;
+    r.options.cross_check = cross->boolean;
   }
   if (const JsonNode* plots = root.Find("plots")) {
     DOB_ASSIGN_OR_RETURN(r.plots, DecodePlots(*plots, limits));
@@ -251,7 +251,7 @@ StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLi
     DOB_RETURN_IF_ERROR(RequireKind(*margins, JsonNode::Kind::kObject, "/margins", "an object {\"g0\": [...]}"));
     DOB_RETURN_IF_ERROR(OnlyKnownMembers(*margins, "/margins", {"g0"}));
     DOB_ASSIGN_OR_RETURN(const JsonNode* g0, RequiredMember(*margins, "/margins", "g0"));
-    DOB_ASSIGN_OR_RETURN(r.margins_g0, DecodeBandwidths(*g0, "/margins/g0", limits, deadline));
+    DOB_ASSIGN_OR_RETURN(r.options.margins_g0, DecodeBandwidths(*g0, "/margins/g0", limits, deadline));
   }
   return r;
 }

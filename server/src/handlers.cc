@@ -39,12 +39,10 @@ HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, const
 }
 
 AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline) {
-  AnalysisOptions options = config.analysis;
+  AnalysisOptions options = request.options;  // the request's own options, as decoded
+  options.limits = config.analysis.limits;    // and the fields the service owns
+  options.numeric = config.analysis.numeric;
   options.deadline = deadline;
-  options.method = request.method;
-  options.at_g0 = request.at_g0;
-  options.margins_g0 = request.margins_g0;
-  options.cross_check = request.cross_check;
   return options;
 }
 
@@ -56,7 +54,7 @@ HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig&
   if (request.plots) {
     PlotOptions plot_options;
     plot_options.point_budget = *request.plots;
-    for (const auto& list : {request.at_g0, request.margins_g0}) {
+    for (const auto& list : {request.options.at_g0, request.options.margins_g0}) {
       for (const Rational& g0 : list) plot_options.at_g0.push_back(ToDouble(g0));
     }
     StatusOr<PlotData> made = MakePlots(*result, plot_options, deadline);

@@ -98,7 +98,7 @@ void AnalyzeExample(benchmark::State& state, const std::string& body, const char
   dob::StatusOr<dob::GLowerRequest> request = dob::DecodeGLowerRequest(body, config.decode);
   if (!request.ok()) return Fail(state, std::string(name) + ": " + request.status().message());
   dob::AnalysisOptions options = config.analysis;
-  options.method = request->method;
+  options.method = request->options.method;
   for (auto _ : state) {
     dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(request->problem, options);
     if (!result.ok()) return Fail(state, "Analyze: " + result.status().message());
@@ -166,7 +166,7 @@ void BM_EncodePaperInterval(benchmark::State& state) {
   dob::StatusOr<dob::GLowerRequest> request = dob::DecodeGLowerRequest(PaperBody(), config.decode);
   if (!request.ok()) return Fail(state, "paper-interval.json: " + request.status().message());
   dob::AnalysisOptions options = config.analysis;
-  options.method = request->method;
+  options.method = request->options.method;
   dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(request->problem, options);
   if (!result.ok()) return Fail(state, "Analyze: " + result.status().message());
   for (auto _ : state) {
@@ -238,7 +238,7 @@ bool AnalyzeOnce(benchmark::State& state, const char* name, Tweak tweak, dob::GL
   }
   *request = *r;
   *options = config.analysis;
-  options->method = request->method;
+  options->method = request->options.method;
   tweak(*options);
   dob::StatusOr<dob::AnalysisResult> a = dob::Analyze(request->problem, *options);
   if (!a.ok()) {

@@ -71,7 +71,7 @@ TEST(RequestTest, PaperExampleDecodesExactly) {
   EXPECT_EQ(p.controller.denominator, Ascending({Q(0), Q(1)}));
 
   EXPECT_EQ(p.dob.order, 1);
-  EXPECT_EQ(r.method, Method::kAuto);
+  EXPECT_EQ(r.options.method, Method::kAuto);
   EXPECT_EQ(p.require, (std::vector<Loop>{Loop::kInner, Loop::kOuter}));
 }
 
@@ -120,10 +120,10 @@ TEST(RequestTest, TransferFunctionController) {
 
 // Method names decode to their enumerators; absent means auto.
 TEST(RequestTest, MethodDecoding) {
-  EXPECT_EQ(MustDecode(Body(kPid)).method, Method::kAuto);
-  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "auto")")).method, Method::kAuto);
-  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "kharitonov")")).method, Method::kKharitonov);
-  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "edge")")).method, Method::kEdge);
+  EXPECT_EQ(MustDecode(Body(kPid)).options.method, Method::kAuto);
+  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "auto")")).options.method, Method::kAuto);
+  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "kharitonov")")).options.method, Method::kKharitonov);
+  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "edge")")).options.method, Method::kEdge);
   StatusOr<GLowerRequest> bad = DecodeGLowerRequest(Body(kPid, R"(, "method": "Kharitonov")"));
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().field(), "/method");
@@ -134,17 +134,17 @@ TEST(RequestTest, MethodDecoding) {
 
 // require decodes to the listed loops in order; absent means both (eq. 3.25).
 TEST(RequestTest, NumericPathFields) {
-  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "numeric")")).method, Method::kNumeric);
+  EXPECT_EQ(MustDecode(Body(kPid, R"(, "method": "numeric")")).options.method, Method::kNumeric);
   GLowerRequest r = MustDecode(Body(kPid, R"(, "margins": {"g0": [1, "0.5", 100]}, "cross_check": true, "plots": true)"));
-  EXPECT_EQ(r.margins_g0, (std::vector<Rational>{1, Q(1, 2), 100}));
-  EXPECT_TRUE(r.cross_check);
+  EXPECT_EQ(r.options.margins_g0, (std::vector<Rational>{1, Q(1, 2), 100}));
+  EXPECT_TRUE(r.options.cross_check);
   ASSERT_TRUE(r.plots.has_value());
   EXPECT_EQ(*r.plots, 160);  // the default point budget
   EXPECT_EQ(MustDecode(Body(kPid, R"(, "plots": {"points": 50})")).plots, std::optional<int>(50));
   EXPECT_EQ(MustDecode(Body(kPid, R"(, "plots": {})")).plots, std::optional<int>(160));
   EXPECT_FALSE(MustDecode(Body(kPid, R"(, "plots": false)")).plots.has_value());
-  EXPECT_FALSE(MustDecode(Body(kPid)).cross_check);
-  EXPECT_TRUE(MustDecode(Body(kPid)).margins_g0.empty());
+  EXPECT_FALSE(MustDecode(Body(kPid)).options.cross_check);
+  EXPECT_TRUE(MustDecode(Body(kPid)).options.margins_g0.empty());
 }
 
 TEST(RequestTest, NumericPathFieldErrorsPointAtTheField) {
@@ -182,10 +182,7 @@ TEST(RequestTest, BandwidthMeaningIsAnalyzesWithTheField) {
   };
   for (const auto& [extra, code, pointer] : cases) {
     const GLowerRequest r = MustDecode(Body(kPid, extra));
-    AnalysisOptions options;
-    options.at_g0 = r.at_g0;
-    options.margins_g0 = r.margins_g0;
-    const Status s = Analyze(r.problem, options).status();
+    const Status s = Analyze(r.problem, r.options).status();
     EXPECT_EQ(s.code(), code) << extra << ": " << s.message();
     EXPECT_EQ(s.field(), pointer) << extra << ": " << s.message();
   }

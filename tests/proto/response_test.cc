@@ -55,7 +55,7 @@ class PaperIntervalResponse : public ::testing::Test {
     StatusOr<GLowerRequest> request = DecodeGLowerRequest(ReadExample("paper-interval.json"));
     ASSERT_TRUE(request.ok()) << request.status().message();
     AnalysisOptions options;
-    options.method = request->method;
+    options.method = request->options.method;
     StatusOr<AnalysisResult> result = Analyze(request->problem, options);
     ASSERT_TRUE(result.ok()) << result.status().message();
     text_ = new std::string(EncodeAnalysis(*result).value());

@@ -14,13 +14,13 @@
 
 namespace dob {
 
+// The request's own options are AnalysisOptions' fields, decoded straight into them: "method",
+// "at_g0", "margins": {"g0"}, "cross_check". The fields the service owns (limits, numeric scan,
+// deadline) keep their defaults here; the handler sets them from its configuration.
 struct GLowerRequest {
   DobProblem problem;
-  Method method = Method::kAuto;
-  std::vector<Rational> at_g0;  // bandwidths to check, each with a witness when not stable
-  std::vector<Rational> margins_g0;  // "margins": {"g0": [...]}: bandwidths for robustness margins
-  bool cross_check = false;          // "cross_check": true: numeric g_lower by Brent, NLopt and Ipopt
-  std::optional<int> plots;          // "plots": true (default budget) or {"points": N}: the point budget
+  AnalysisOptions options;
+  std::optional<int> plots;  // "plots": true (default budget) or {"points": N}: the point budget
 };
 
 struct DecodeLimits {
