@@ -37,6 +37,7 @@
 #include <nlohmann/json.hpp>
 
 #include "proto/response.h"
+#include "server/problem.h"
 #include "server/batch_handler.h"
 #include "server/config_flags.h"
 #include "server/family_handler.h"

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "proto/response.h"
+#include "server/problem.h"
 #include "server/ordered_runner.h"
 
 namespace dob {

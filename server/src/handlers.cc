@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "proto/response.h"
+#include "server/problem.h"
 
 namespace dob {
 

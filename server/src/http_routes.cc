@@ -5,6 +5,7 @@
 
 #include "proto/batch.h"
 #include "proto/response.h"
+#include "server/problem.h"
 
 namespace dob {
 namespace {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "proto/response.h"
+#include "server/problem.h"
 #include "proto/sweep.h"
 #include "server/ordered_runner.h"
 

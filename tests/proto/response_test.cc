@@ -272,51 +272,19 @@ TEST(NumericResponseTest, PlotsAreColumns) {
   EXPECT_TRUE(p["stable_set"]["design"][1][1].is_null());
 }
 
-TEST(ProblemTest, Rfc9457Fields) {
-  json p = json::parse(EncodeProblem(InvalidArgument("interval minimum 8 exceeds its maximum 1/5", "/plant/denominator/0")));
-  EXPECT_TRUE(p["type"].is_string());
-  EXPECT_FALSE(p["type"].get<std::string>().empty());
-  EXPECT_TRUE(p["title"].is_string());
-  EXPECT_FALSE(p["title"].get<std::string>().empty());
+// The document's shape, for any kind the transport gives (server/problem.h decides the kind).
+TEST(ProblemDocumentTest, ShapeOfTheDocument) {
+  const ProblemType kind{"invalid-argument", "Invalid request", 400};
+  json p = json::parse(EncodeProblemDocument(InvalidArgument("interval minimum 8 exceeds its maximum 1/5",
+                                                             "/plant/denominator/0"), kind));
+  EXPECT_EQ(p["type"], "urn:dob-robust:problem:invalid-argument");
+  EXPECT_EQ(p["title"], "Invalid request");
   EXPECT_EQ(p["status"], 400);
   EXPECT_EQ(p["detail"], "interval minimum 8 exceeds its maximum 1/5");
   EXPECT_EQ(p["pointer"], "/plant/denominator/0");
-}
-
-// Without a known field there is no pointer member; an explicit HTTP status is used as given.
-TEST(ProblemTest, NoPointerAndExplicitStatus) {
-  json p = json::parse(EncodeProblem(LimitExceeded("the body exceeds the limit"), 413));
-  EXPECT_FALSE(p.contains("pointer"));
-  EXPECT_EQ(p["status"], 413);
-  EXPECT_EQ(p["detail"], "the body exceeds the limit");
-}
-
-// Different codes give different problem types and titles.
-TEST(ProblemTest, TypesDistinguishCodes) {
-  json a = json::parse(EncodeProblem(InvalidArgument("a")));
-  json b = json::parse(EncodeProblem(LimitExceeded("b")));
-  json c = json::parse(EncodeProblem(Unsupported("c")));
-  EXPECT_NE(a["type"], b["type"]);
-  EXPECT_NE(b["type"], c["type"]);
-  EXPECT_NE(a["title"], c["title"]);
-  EXPECT_EQ(b["status"], 422);
-  EXPECT_EQ(c["status"], 422);
-}
-
-// Invalid UTF-8 echoed from a request still yields a parseable problem.
-TEST(ProblemTest, InvalidUtf8Survives) {
-  std::string text = EncodeProblem(InvalidArgument("unknown field \"\xff\xfe\"", "/\xc3"));
-  EXPECT_TRUE(json::accept(text)) << text;
-}
-
-// The one status → HTTP table.
-TEST(ProblemTest, HttpStatusForTable) {
-  EXPECT_EQ(HttpStatusFor(Status::Ok()), 200);
-  EXPECT_EQ(HttpStatusFor(InvalidArgument("x")), 400);
-  EXPECT_EQ(HttpStatusFor(LimitExceeded("x")), 422);
-  EXPECT_EQ(HttpStatusFor(Unsupported("x")), 422);
-  EXPECT_EQ(HttpStatusFor(Status(StatusCode::kDeadlineExceeded, "x")), 504);
-  EXPECT_EQ(HttpStatusFor(InternalError("x")), 500);
+  EXPECT_FALSE(json::parse(EncodeProblemDocument(InvalidArgument("x"), kind)).contains("pointer"));
+  // Invalid UTF-8 echoed from a request still yields a parseable problem.
+  EXPECT_TRUE(json::accept(EncodeProblemDocument(InvalidArgument("unknown field \"\xff\xfe\"", "/\xc3"), kind)));
 }
 
 // Media types of the two reply shapes.

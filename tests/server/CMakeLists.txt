@@ -1,5 +1,5 @@
 # tests/server — handlers without sockets, the HTTP server over 127.0.0.1, the dob-analyze CLI.
-dob_add_test(server_handlers_test SOURCES handlers_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
+dob_add_test(server_handlers_test SOURCES handlers_test.cc problem_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
 dob_add_test(server_http_test SOURCES http_test.cc
              LIBS dob::server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 # The door (server/http_routes.h) and the request parser (server/src/detail/request_parser.h,

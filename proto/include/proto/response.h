@@ -31,21 +31,18 @@ namespace dob {
 StatusOr<std::string> EncodeAnalysis(const AnalysisResult& result, int indent = -1, const PlotData* plots = nullptr,
                                      const Deadline& deadline = Deadline::Never());
 
-// HTTP status for a Status code — the one table: InvalidArgument 400, LimitExceeded 422
-// (413 is the server's answer to an oversized body), Unsupported 422, DeadlineExceeded 504,
-// Internal 500.
-int HttpStatusFor(const Status& status);
+// The type of a problem document, as its transport names it: the wire knows the document's shape,
+// the transport (server/problem.h) which type and which status number a refusal gets.
+struct ProblemType {
+  std::string slug;   // the type is "urn:dob-robust:problem:<slug>", e.g. "invalid-argument"
+  std::string title;  // e.g. "Invalid request"
+  int status = 0;     // the document's "status" member, as the transport gives it
+};
 
-// RFC 9457 problem details: {"type", "title", "status", "detail", "pointer"} (pointer only when
-// a field is known), media type application/problem+json. The type is
-// urn:dob-robust:problem:<code> from the Status, except for the transport's own refusals, whose
-// type names their kind: 404 not-found, 405 method-not-allowed, 408 request-timeout, 411
-// length-required, 413 payload-too-large, 415 unsupported-media-type, 417 expectation-failed,
-// 421 misdirected-request, 431 header-fields-too-large, 503 unavailable, 505
-// http-version-not-supported. A non-empty `type` names the kind instead (e.g. "bad-request" for
-// a malformed HTTP message, which no Status code describes).
-std::string EncodeProblem(const Status& status, int http_status, int indent = -1, std::string_view type = {});
-inline std::string EncodeProblem(const Status& status) { return EncodeProblem(status, HttpStatusFor(status)); }
+// An RFC 9457 problem document: {"type", "title", "status", "detail", "pointer"}, `detail` the
+// Status's message and `pointer` its field (only when one is known), media type
+// application/problem+json. Invalid UTF-8 in the message is replaced, never fatal.
+std::string EncodeProblemDocument(const Status& status, const ProblemType& kind, int indent = -1);
 
 inline constexpr const char* kProblemContentType = "application/problem+json";
 inline constexpr const char* kJsonContentType = "application/json";

@@ -10,6 +10,7 @@
 
 #include "proto/request.h"
 #include "proto/response.h"
+#include "server/problem.h"
 #include "solvers/analyze.h"
 
 namespace dob {
