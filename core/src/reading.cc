@@ -1,7 +1,7 @@
 #include "core/reading.h"
 
 #include <algorithm>
-#include <cstdint>
+#include <climits>
 
 namespace dob {
 namespace {
@@ -19,12 +19,11 @@ std::string NumberText(const Rational& q) {
     while (rest % 5 == 0) rest /= 5, ++fives;
     const int digits = std::max(twos, fives);
     if (rest == 1 && digits <= 18) {
-      // q = n/d = N/10^digits with N = n·(10^digits/d), exactly.
-      __int128 scale = 1;
+      // q = n/d = N/10^digits with N = n·(10^digits/d), exactly (10^18 fits a long long).
+      long long scale = 1;
       for (int i = 0; i < digits; ++i) scale *= 10;
-      const __int128 big = static_cast<__int128>(n) * (scale / d);
-      if (big <= static_cast<__int128>(INT64_MAX) && big >= -static_cast<__int128>(INT64_MAX)) {
-        const long long whole = static_cast<long long>(big);
+      long long whole = 0;
+      if (!__builtin_mul_overflow(static_cast<long long>(n), scale / d, &whole) && whole != LLONG_MIN) {
         std::string text = std::to_string(whole < 0 ? -whole : whole);
         if (static_cast<int>(text.size()) <= digits) text.insert(0, static_cast<std::size_t>(digits) + 1 - text.size(), '0');
         text.insert(text.size() - static_cast<std::size_t>(digits), 1, '.');
