@@ -145,7 +145,9 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
       a.notes.push_back("no bandwidth up to " + std::to_string(options.numeric.g0_max) + " makes the " + name +
                         " loop robustly stable (numeric scan)");
       a.decided = false;
-      a.undecided_reason = "the numeric scan found no bound up to g0 = " + std::to_string(options.numeric.g0_max) +
+      std::ostringstream end;
+      end << options.numeric.g0_max;  // 1e+07, not 10000000.000000
+      a.undecided_reason = "the numeric scan found no bound up to g0 = " + end.str() +
                            " and looks no further; \"method\": \"auto\" decides it exactly";
     }
     return a;

@@ -174,6 +174,25 @@ TEST(AnalyzeHandDerivedTest, UnstableNominalNeedsRequireOuter) {
   EXPECT_TRUE(outer.g_lower->value.is_rational());
 }
 
+// A numeric scan that finds no bound looks only up to its end (1e7): not decided, pointing at the
+// exact method; the exact analysis of the same problem decides it (no bandwidth works).
+TEST(AnalyzeVerdictTest, NumericScanWithoutBoundIsUndecided) {
+  DobProblem p;
+  p.plant.numerator.ascending = {Exact(1)};
+  p.plant.denominator.ascending = {Range(-6, -1), Exact(1)};
+  p.nominal = {Polynomial({1}), Polynomial({-2, 1})};
+  p.controller = Controller::Pid(3, 0, 0);
+  const AnalysisResult numeric = AnalyzeOk(p, Method::kNumeric);
+  EXPECT_FALSE(numeric.decided);
+  EXPECT_FALSE(numeric.inner.decided);
+  EXPECT_NE(numeric.undecided_reason.find("up to g0 = 1e+07"), std::string::npos) << numeric.undecided_reason;
+  EXPECT_NE(numeric.undecided_reason.find("\"method\": \"auto\""), std::string::npos) << numeric.undecided_reason;
+  EXPECT_EQ(numeric.standing(), SetStanding::kNumeric);
+  const AnalysisResult exact = AnalyzeOk(p);
+  EXPECT_TRUE(exact.decided);
+  EXPECT_FALSE(exact.g_lower.has_value());
+}
+
 // A non-minimum-phase nominal numerator makes the loop internally unstable for every g0: a verdict.
 TEST(AnalyzeVerdictTest, NonMinimumPhaseNominalNumerator) {
   DobProblem p = testing::PaperProblem();
