@@ -51,24 +51,25 @@ int NominalRelativeDegree(const NominalModel& nominal) {
   return nominal.denominator.degree() - nominal.numerator.degree();
 }
 
-Status CheckWrittenDegree(const UncertainPolynomial& u, const std::string& field) {
+Status CheckWrittenDegree(const UncertainPolynomial& u, const std::string& field, const std::string& zero_message) {
   if (u.ascending.empty()) return InvalidArgument("the coefficient list is empty", field);
   const CoefficientRange& lead = u.ascending.back();
   if (lead.lo != 0 || lead.hi != 0) return Status::Ok();
   const bool all_zero = std::all_of(u.ascending.begin(), u.ascending.end(),
                                     [](const CoefficientRange& c) { return c.lo == 0 && c.hi == 0; });
-  if (all_zero) return InvalidArgument("the polynomial is zero", field);
+  if (all_zero) return InvalidArgument(zero_message, field);
   return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
                          CoefficientPointer(field, u.degree(), u.degree()));
 }
 
-StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& field, const std::string& why_exact) {
+StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& field, const std::string& why_exact,
+                                     const std::string& zero_message) {
   for (int k = 0; k <= u.degree(); ++k) {
     if (!u.ascending[static_cast<std::size_t>(k)].is_exact()) {
       return InvalidArgument("an interval is not allowed here: " + why_exact, CoefficientPointer(field, u.degree(), k));
     }
   }
-  DOB_RETURN_IF_ERROR(CheckWrittenDegree(u, field));
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(u, field, zero_message));
   std::vector<Rational> a;
   a.reserve(u.ascending.size());
   for (auto& c : u.ascending) a.push_back(std::move(c.lo));

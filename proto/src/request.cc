@@ -55,9 +55,10 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
 
 // An exact polynomial: read as written, then held to the model's rule (core/model.h ExactPolynomial).
 StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
-                                           const char* why_exact, const Deadline& deadline) {
+                                           const char* why_exact, const Deadline& deadline,
+                                           const char* zero_message = "the polynomial is zero") {
   DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits, deadline));
-  return ExactPolynomial(std::move(u), pointer, why_exact);
+  return ExactPolynomial(std::move(u), pointer, why_exact, zero_message);
 }
 
 StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
@@ -111,18 +112,9 @@ StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& lim
   Controller c;
   DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/controller", "numerator"));
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/controller", "denominator"));
-  {
-    // The numerator may be zero only in the degenerate sense of "no controller": reject it clearly.
-    DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why, deadline));
-  }
-  StatusOr<Polynomial> d = DecodeExactPolynomial(*den, "/controller/denominator", limits, why, deadline);
-  if (!d.ok()) {
-    if (d.status().message() == "the polynomial is zero") {
-      return InvalidArgument("the controller denominator is zero: C(s) would be undefined", "/controller/denominator");
-    }
-    return d.status();
-  }
-  c.denominator = std::move(d).value();
+  DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why, deadline));
+  DOB_ASSIGN_OR_RETURN(c.denominator, DecodeExactPolynomial(*den, "/controller/denominator", limits, why, deadline,
+                                                            "the controller denominator is zero: C(s) would be undefined"));
   return c;
 }
 

@@ -8,8 +8,6 @@
 #include "core/loop.h"
 #include "polynomial/hurwitz.h"
 #include "base/deadline.h"
-#include "solvers/exact/edge_stable_set.h"
-#include "solvers/exact/kharitonov_stable_set.h"
 
 namespace dob {
 
@@ -118,12 +116,10 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
                        "/method");
   }
   const StableSetMethod& solver = StableSetMethodFor(*chosen);
-  a.found.method = *chosen;
   if (Status limits = solver.CheckLimits(a.family, options.limits); !limits.ok()) {
     return LimitExceeded("the " + name + " loop has " + limits.message(), "/plant");
   }
-  if (*chosen == Method::kNumeric) a.found.exact = false;
-  a.found.conservative = *chosen == Method::kKharitonov && a.structure != FamilyStructure::kInterval;
+  a.found = solver.Empty(a.structure);  // what a never-stable loop reports: the method did not run
 
   if (!loops.nominal_numerator_hurwitz) {
     a.notes.push_back("the nominal numerator Nn = " + problem.nominal.numerator.ToString("s") +
@@ -140,8 +136,11 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
   }
   DOB_ASSIGN_OR_RETURN(a.found, solver.Run(a.family, a.structure, options));
   for (auto& n : a.found.notes) a.notes.push_back(n);
+  // An unstable nominal plant leaves the inner loop without a bound; the outer loop can still have one.
+  const bool unstable_plant_inner = a.loop == Loop::kInner && !loops.nominal_denominator_hurwitz;
   if (const NumericDetails* numeric = a.found.numeric()) {
     if (!numeric->bound.g_lower) {
+      if (unstable_plant_inner) a.hint = kRequireOuterHint;
       a.notes.push_back("no bandwidth up to " + std::to_string(options.numeric.g0_max) + " makes the " + name +
                         " loop robustly stable (numeric scan)");
       a.decided = false;
@@ -175,11 +174,12 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
                          "mean there is none; the Edge theorem decides it exactly: use \"method\": \"edge\" (or \"auto\")";
     a.notes.push_back("not decided: the interval hull of the " + name + " loop is not robustly stable at any "
                       "bandwidth, but the hull holds more polynomials than the family; " + a.undecided_reason);
-  } else if (!a.g_lower && a.loop == Loop::kInner && !loops.nominal_denominator_hurwitz) {
+  } else if (!a.g_lower && unstable_plant_inner) {
     a.notes.push_back("the nominal plant is unstable (Dn = " + problem.nominal.denominator.ToString("s") +
                       " is not Hurwitz): as g0 grows the inner loop's poles approach the roots of Dn, so no bandwidth "
                       "makes it robustly stable; the outer controller must stabilise (section 3.5): use "
                       "\"require\": [\"outer\"]");
+    a.hint = kRequireOuterHint;
   } else if (!a.g_lower) {
     a.notes.push_back("no bandwidth, however large, makes the " + name + " loop robustly stable");
   }
@@ -396,16 +396,14 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
     if (!numeric.intervals.empty() && !numeric.intervals.back().to) numeric.g_lower = numeric.intervals.back().from;
     r.numeric = std::move(numeric);
   }
-  if (!(r.numeric ? r.numeric->g_lower.has_value() : r.g_lower.has_value())) {
-    for (Loop l : problem.require) {
-      if (r.loop(l).decided || !r.decided) continue;
+  const bool bound = r.numeric ? r.numeric->g_lower.has_value() : r.g_lower.has_value();
+  for (Loop l : problem.require) {
+    const LoopAnalysis& la = r.loop(l);
+    if (!bound && !la.decided && r.decided) {  // the first undecided required loop speaks
       r.decided = false;
-      r.undecided_reason = std::string("the ") + LoopName(l) + " loop: " + r.loop(l).undecided_reason;
+      r.undecided_reason = std::string("the ") + LoopName(l) + " loop: " + la.undecided_reason;
     }
-  }
-  const bool inner_required = std::find(r.require.begin(), r.require.end(), Loop::kInner) != r.require.end();
-  if (inner_required && !r.inner.never_stable && !r.inner.g_lower && !loops.nominal_denominator_hurwitz) {
-    r.hints.push_back(kRequireOuterHint);
+    if (la.hint) r.hints.push_back(*la.hint);
   }
   if (options.cross_check) {
     for (LoopAnalysis* l : {&r.inner, &r.outer}) {

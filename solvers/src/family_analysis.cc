@@ -123,26 +123,19 @@ std::optional<Witness> DegreeDropWitness(const PolynomialFamily& f) {
   return w;
 }
 
-struct SolverRun {
-  StableSetInG0 set;
-  bool exact = true;
-  int critical_points = 0;
-};
-
 // The exact stable set in g0 > 0, degree invariance included: both exact methods require the
-// leading coefficient to keep one strict sign over the box.
-StatusOr<SolverRun> RunSolver(const PolynomialFamily& f, FamilyStructure structure, Method method,
-                              const Deadline& deadline) {
+// leading coefficient to keep one strict sign over the box (their limits were checked once).
+StatusOr<StableSetOfFamily> RunSolver(const PolynomialFamily& f, FamilyStructure structure, Method method,
+                                      const Deadline& deadline) {
   StableSetMethodOptions options;
   options.deadline = deadline;
-  DOB_ASSIGN_OR_RETURN(StableSetOfFamily found, StableSetMethodFor(method).Run(f, structure, options));
-  return SolverRun{std::move(found.set), found.exact, found.critical_points};
+  return StableSetMethodFor(method).Run(f, structure, options);
 }
 
 // Robust stability of a family free of g0: its set in g0 is all of (0, ∞) or empty.
 StatusOr<bool> StableWithoutFree(const PolynomialFamily& f, Method method, const Deadline& deadline,
                                  FamilyResult& result) {
-  DOB_ASSIGN_OR_RETURN(SolverRun run, RunSolver(f, result.structure, method, deadline));
+  DOB_ASSIGN_OR_RETURN(StableSetOfFamily run, RunSolver(f, result.structure, method, deadline));
   result.exact = result.exact && run.exact;
   result.critical_points += run.critical_points;
   if (run.set.empty()) return false;
@@ -286,7 +279,7 @@ StatusOr<std::vector<FreeInterval>> FreeStableSet(const PolynomialFamily& f, Met
     DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
     const PolynomialFamily mapped = MapFree(f, offset, scale);
     DOB_RETURN_IF_ERROR(deadline.Check("the substitution of the free parameter"));
-    DOB_ASSIGN_OR_RETURN(SolverRun r, RunSolver(mapped, result.structure, method, deadline));
+    DOB_ASSIGN_OR_RETURN(StableSetOfFamily r, RunSolver(mapped, result.structure, method, deadline));
     result.exact = result.exact && r.exact;
     result.critical_points += r.critical_points;
     if (cut) {

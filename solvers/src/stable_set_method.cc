@@ -30,12 +30,17 @@ namespace {
 class KharitonovMethod final : public StableSetMethod {
  public:
   Method id() const override { return Method::kKharitonov; }
-  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure structure,
-                                  const StableSetMethodOptions& options) const override {
-    DOB_ASSIGN_OR_RETURN(KharitonovStableSetResult k, KharitonovStableSet(family, options.deadline));
+  StableSetOfFamily Empty(FamilyStructure structure) const override {
     StableSetOfFamily out;
     out.method = id();
     out.conservative = structure != FamilyStructure::kInterval;  // the hull of an affine family
+    out.details = KharitonovDetails{};
+    return out;
+  }
+  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure structure,
+                                  const StableSetMethodOptions& options) const override {
+    DOB_ASSIGN_OR_RETURN(KharitonovStableSetResult k, KharitonovStableSet(family, options.deadline));
+    StableSetOfFamily out = Empty(structure);
     out.set = std::move(k.set);
     out.critical_points = k.critical_points;
     out.details = KharitonovDetails{k.pieces};
@@ -53,11 +58,16 @@ class EdgeMethod final : public StableSetMethod {
                          std::to_string(m * (1L << (m - 1))) + " edges, and the limit for it is " +
                          std::to_string(limits.max_edge_parameters) + " parameters");
   }
-  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure,
-                                  const StableSetMethodOptions& options) const override {
-    DOB_ASSIGN_OR_RETURN(EdgeStableSetResult e, EdgeStableSet(family, options.deadline));
+  StableSetOfFamily Empty(FamilyStructure) const override {
     StableSetOfFamily out;
     out.method = id();
+    out.details = EdgeDetails{};
+    return out;
+  }
+  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure structure,
+                                  const StableSetMethodOptions& options) const override {
+    DOB_ASSIGN_OR_RETURN(EdgeStableSetResult e, EdgeStableSet(family, options.deadline));
+    StableSetOfFamily out = Empty(structure);
     out.exact = e.exact;
     out.set = std::move(e.set);
     out.critical_points = e.critical_points;
@@ -73,12 +83,17 @@ class EdgeMethod final : public StableSetMethod {
 class NumericMethod final : public StableSetMethod {
  public:
   Method id() const override { return Method::kNumeric; }
-  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure,
-                                  const StableSetMethodOptions& options) const override {
-    DOB_ASSIGN_OR_RETURN(PreparedMargin prepared, PrepareMargin(family));
+  StableSetOfFamily Empty(FamilyStructure) const override {
     StableSetOfFamily out;
     out.method = id();
     out.exact = false;
+    out.details = NumericDetails{};
+    return out;
+  }
+  StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure structure,
+                                  const StableSetMethodOptions& options) const override {
+    DOB_ASSIGN_OR_RETURN(PreparedMargin prepared, PrepareMargin(family));
+    StableSetOfFamily out = Empty(structure);
     // O(100) margin evaluations of O(grid·degree·parameters) flops: milliseconds at the limits.
     out.details = NumericDetails{NumericGLower(prepared, options.numeric)};
     DOB_RETURN_IF_ERROR(options.deadline.Check("the numeric bound"));

@@ -209,6 +209,15 @@ TEST(RequestTest, DobOrderDefaultsAndValues) {
 }
 
 // The decoder leaves whole-problem checks to Analyze(): a coprimality violation still decodes.
+// A zero controller denominator is refused with its own words, the written-degree rule's (core).
+TEST(RequestTest, ZeroControllerDenominator) {
+  StatusOr<GLowerRequest> r = DecodeGLowerRequest(R"({"plant": {"numerator": [1, 9], "denominator": [1, 8, 20]},
+      "nominal": {"numerator": [1, 9], "denominator": [1, 8, 20]}, "controller": {"numerator": [1], "denominator": [0, 0]}})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().field(), "/controller/denominator");
+  EXPECT_NE(r.status().message().find("C(s) would be undefined"), std::string::npos) << r.status().message();
+}
+
 TEST(RequestTest, SemanticChecksAreLeftToAnalyze) {
   StatusOr<GLowerRequest> r = DecodeGLowerRequest(R"({"plant": {"numerator": [1, 2], "denominator": [1, 3, 2]},
       "nominal": {"numerator": [1, 2], "denominator": [1, 3, 2]}, "controller": {"pid": {"kp": 1}}})");

@@ -81,13 +81,15 @@ Status ValidateProblem(const DobProblem& problem, const ProblemLimits& limits);
 
 // The rule for a polynomial as written (its coefficient list, ascending), in one place: the list
 // is not empty, and its leading coefficient is not exactly zero (the degree is the one written; a
-// list of zeros is "the polynomial is zero"). `field` is where it was written (the wire's pointer;
-// the leading coefficient is "<field>/0"). Cost O(coefficients).
-Status CheckWrittenDegree(const UncertainPolynomial& written, const std::string& field);
+// list of zeros is refused with `zero_message`). `field` is where it was written (the wire's
+// pointer; the leading coefficient is "<field>/0"). Cost O(coefficients).
+Status CheckWrittenDegree(const UncertainPolynomial& written, const std::string& field,
+                          const std::string& zero_message = "the polynomial is zero");
 
 // An exact polynomial from its written coefficients: each must be exact (`why_exact` says why the
 // model needs it, e.g. the nominal model is exact), then CheckWrittenDegree. Cost O(coefficients).
-StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial written, const std::string& field, const std::string& why_exact);
+StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial written, const std::string& field, const std::string& why_exact,
+                                     const std::string& zero_message = "the polynomial is zero");
 
 // Relative degree of the nominal model, deg Dn − deg Nn.
 int NominalRelativeDegree(const NominalModel& nominal);

@@ -81,6 +81,8 @@ struct LoopAnalysis {
   bool decided = true;
   std::string undecided_reason;
   std::vector<std::string> notes;   // why a set is empty or bounded, in words
+  // Advice beside a note, for the summary (AnalysisResult::hints), e.g. `"require": ["outer"]`.
+  std::optional<std::string> hint;
   // AnalysisOptions::cross_check: "brent:margin" (the numeric bound) then NLopt and Ipopt;
   // empty when the loop has no positive g_lower to check. `cross_check_note` says why not.
   std::vector<MinG0Result> cross_check;
@@ -115,7 +117,7 @@ struct AnalysisResult {
   // and a required loop is undecided. `undecided_reason` is the first such loop's.
   bool decided = true;
   std::string undecided_reason;
-  // Advice lifted from the loops' notes into the summary (e.g. `"require": ["outer"]` for an
+  // The required loops' hints, lifted into the summary (e.g. `"require": ["outer"]` for an
   // unstable nominal plant).
   std::vector<std::string> hints;
   double elapsed_ms = 0;             // analysis time, wall clock

@@ -92,6 +92,11 @@ class StableSetMethod {
   // InternalError if a library fails. Cost: the method's (see its header).
   virtual StatusOr<StableSetOfFamily> Run(const PolynomialFamily& family, FamilyStructure structure,
                                           const StableSetMethodOptions& options) const = 0;
+  // The answer before the method has found anything: its method, exactness, whether it is only
+  // sufficient for `structure`, and empty details of its own kind. Every Run starts from it, and
+  // an orchestrator that decides a family without running the method (a shared unstable factor)
+  // reports it. Cost O(1).
+  virtual StableSetOfFamily Empty(FamilyStructure structure) const = 0;
 };
 
 // The instance for a chosen method (not kAuto). Cost O(1).
