@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "detail/answer_json.h"
 #include "detail/exact_json.h"
 
 #include <optional>
@@ -13,9 +14,47 @@
 #include "solvers/exact/kharitonov.h"
 
 namespace dob {
+namespace detail {
+
+StatusOr<Json> ExactSetJson(const StableSetInG0& set, ExactFormsMemo& memo, const Deadline& deadline) {
+  Json out = Json::array();
+  for (const auto& iv : set.intervals) {
+    DOB_ASSIGN_OR_RETURN(const ExactFormsMemo::Entry* from, memo.Of(iv.from.value, deadline));
+    const ExactFormsMemo::Entry* to = nullptr;
+    if (iv.to) {
+      DOB_ASSIGN_OR_RETURN(to, memo.Of(iv.to->value, deadline));
+    }
+    Json e = Json::object();
+    e.get_ref<Json::object_t&>().reserve(4);
+    Put(e, "from", from->forms.value);
+    Put(e, "to", to ? Json(to->forms.value) : Json(nullptr));
+    Put(e, "from_exact", from->forms.exact);
+    Put(e, "to_exact", to ? to->forms.exact : Json(nullptr));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+Json NumericSetJson(const std::vector<NumericInterval>& set) {
+  Json out = Json::array();
+  for (const auto& iv : set) out.push_back(Json{{"from", iv.from}, {"to", iv.to ? Json(*iv.to) : Json(nullptr)}});
+  return out;
+}
+
+void PutStanding(Json& out, SetStanding standing, bool decided, const std::string& undecided_reason) {
+  Put(out, "stable_set_is", SetStandingName(standing));
+  Put(out, "decided", decided);
+  if (!decided) Put(out, "undecided_reason", undecided_reason);
+}
+
+}  // namespace detail
+
 namespace {
 
 using json = nlohmann::ordered_json;
+using detail::NumericSetJson;
+using detail::Put;
+using detail::PutStanding;
 
 using detail::IntegerJson;
 using Forms = detail::ExactForms;
@@ -26,14 +65,6 @@ json ObjectFor(std::size_t keys) {
   json out = json::object();
   out.get_ref<json::object_t&>().reserve(keys);
   return out;
-}
-
-// Appends a member the object does not have yet. ordered_json's operator[] first looks for the
-// key among the members already there (a linear scan), which is needless for a response built
-// once, member by member, each key written once.
-void Put(json& object, const char* key, json value) {
-  auto& members = static_cast<std::vector<std::pair<const std::string, json>>&>(object.get_ref<json::object_t&>());
-  members.emplace_back(key, std::move(value));
 }
 
 json ConditionJson(const BoundaryCondition& c) {
@@ -95,19 +126,13 @@ class ResponseWriter {
   }
 
   json StableSetJson(const StableSetInG0& set) {
-    json out = json::array();
-    for (const auto& iv : set.intervals) {
-      json e = ObjectFor(4);
-      Forms from = ExactForms(iv.from.value);
-      std::optional<Forms> to;
-      if (iv.to) to = ExactForms(iv.to->value);
-      Put(e, "from", from.value);
-      Put(e, "to", to ? json(to->value) : json(nullptr));
-      Put(e, "from_exact", std::move(from.exact));
-      Put(e, "to_exact", to ? std::move(to->exact) : json(nullptr));
-      out.push_back(std::move(e));
+    if (!status_.ok()) return json::array();
+    StatusOr<json> out = detail::ExactSetJson(set, memo_, deadline_);
+    if (!out.ok()) {
+      status_ = out.status();
+      return json::array();
     }
-    return out;
+    return std::move(out).value();
   }
 
   void PutLowerBound(json& out, const Boundary* g_lower) {  // nullptr: no finite bound
@@ -144,23 +169,10 @@ std::vector<std::string> VariableNames(const PolynomialFamily& f) {
   return names;
 }
 
-json NumericSetJson(const std::vector<NumericInterval>& set) {
-  json out = json::array();
-  for (const auto& iv : set) out.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
-  return out;
-}
-
 // ω as JSON: a number, or null for ω = ∞ (a degree drop) — JSON has no infinity.
 json FrequencyJson(const Margin& m) {
   if (m.cause == MarginCause::kNominalUnstable || m.cause == MarginCause::kUnbounded) return nullptr;
   return std::isinf(m.frequency) ? json(nullptr) : json(m.frequency);
-}
-
-// Whether the answer decides, and what its set is: beside "exact" and "conservative".
-void PutStanding(json& out, SetStanding standing, bool decided, const std::string& undecided_reason) {
-  Put(out, "stable_set_is", SetStandingName(standing));
-  Put(out, "decided", decided);
-  if (!decided) out["undecided_reason"] = undecided_reason;
 }
 
 json ResponseWriter::LoopJson(const LoopAnalysis& l) {

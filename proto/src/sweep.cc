@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "detail/answer_json.h"
 #include "detail/exact_json.h"
 #include "detail/json_fields.h"
 
@@ -254,67 +255,47 @@ StatusOr<std::string> EncodeSweepPoint(const SweepValue& value, const AnalysisRe
   detail::ExactFormsMemo memo;
   // g_lower, g_lower_exact of an exact bound (nullptr: none).
   const auto put_bound = [&](json& into, const Boundary* bound) -> Status {
-    std::optional<detail::ExactForms> g;
+    const detail::ExactFormsMemo::Entry* e = nullptr;
     if (bound) {
-      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* e, memo.Of(bound->value, deadline));
-      g = e->forms;
+      DOB_ASSIGN_OR_RETURN(e, memo.Of(bound->value, deadline));
     }
-    into["g_lower"] = g ? json(g->value) : json(nullptr);
-    into["g_lower_exact"] = g ? g->exact : json(nullptr);
+    detail::Put(into, "g_lower", e ? json(e->forms.value) : json(nullptr));
+    detail::Put(into, "g_lower_exact", e ? e->forms.exact : json(nullptr));
     return Status::Ok();
   };
   if (r.numeric) {
-    out["g_lower"] = r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr);
-    out["g_lower_exact"] = nullptr;
-    json set = json::array();
-    for (const auto& iv : r.numeric->intervals) {
-      set.push_back(json{{"from", iv.from}, {"to", iv.to ? json(*iv.to) : json(nullptr)}});
-    }
-    out["stable_set"] = std::move(set);
+    detail::Put(out, "g_lower", r.numeric->g_lower ? json(*r.numeric->g_lower) : json(nullptr));
+    detail::Put(out, "g_lower_exact", nullptr);
+    detail::Put(out, "stable_set", detail::NumericSetJson(r.numeric->intervals));
   } else {
     DOB_RETURN_IF_ERROR(put_bound(out, r.g_lower ? &*r.g_lower : nullptr));
-    json set = json::array();
-    for (const auto& iv : r.set.intervals) {
-      DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* from_entry, memo.Of(iv.from.value, deadline));
-      const detail::ExactForms& from = from_entry->forms;
-      std::optional<detail::ExactForms> to;
-      if (iv.to) {
-        DOB_ASSIGN_OR_RETURN(const detail::ExactFormsMemo::Entry* to_entry, memo.Of(iv.to->value, deadline));
-        to = to_entry->forms;
-      }
-      set.push_back(json{{"from", from.value},
-                         {"to", to ? json(to->value) : json(nullptr)},
-                         {"from_exact", from.exact},
-                         {"to_exact", to ? to->exact : json(nullptr)}});
-    }
-    out["stable_set"] = std::move(set);
+    DOB_ASSIGN_OR_RETURN(json set, detail::ExactSetJson(r.set, memo, deadline));
+    detail::Put(out, "stable_set", std::move(set));
   }
-  out["exact"] = r.exact();
-  out["conservative"] = r.conservative();
-  out["stable_set_is"] = SetStandingName(r.standing());
-  out["decided"] = r.decided;
-  if (!r.decided) out["undecided_reason"] = r.undecided_reason;
+  detail::Put(out, "exact", r.exact());
+  detail::Put(out, "conservative", r.conservative());
+  detail::PutStanding(out, r.standing(), r.decided, r.undecided_reason);
   json limited_by = json::array();
   if (!r.numeric && r.g_lower) {
     for (const auto& c : r.g_lower->conditions) {
       limited_by.push_back(json{{"loop", c.loop ? json(LoopName(*c.loop)) : json(nullptr)}, {"description", c.Describe()}});
     }
   }
-  out["limited_by"] = std::move(limited_by);
+  detail::Put(out, "limited_by", std::move(limited_by));
   json loops = json::object();
   for (const LoopAnalysis* l : {&r.inner, &r.outer}) {
     json loop = json::object();
     if (const NumericDetails* numeric = l->found.numeric()) {
-      loop["g_lower"] = numeric->bound.g_lower ? json(*numeric->bound.g_lower) : json(nullptr);
-      loop["g_lower_exact"] = nullptr;
+      detail::Put(loop, "g_lower", numeric->bound.g_lower ? json(*numeric->bound.g_lower) : json(nullptr));
+      detail::Put(loop, "g_lower_exact", nullptr);
     } else {
       DOB_RETURN_IF_ERROR(put_bound(loop, l->g_lower ? &*l->g_lower : nullptr));
     }
-    loop["method"] = MethodName(l->found.method);
-    loop["decided"] = l->decided;
-    loops[LoopName(l->loop)] = std::move(loop);
+    detail::Put(loop, "method", MethodName(l->found.method));
+    detail::Put(loop, "decided", l->decided);
+    detail::Put(loops, LoopName(l->loop), std::move(loop));
   }
-  out["loops"] = std::move(loops);
+  detail::Put(out, "loops", std::move(loops));
   return out.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
