@@ -11,11 +11,7 @@ HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, bool 
 }
 
 HttpReply HandleFamily(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
-  if (body.size() > config.decode.json.max_bytes) {
-    return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
-                                      std::to_string(config.decode.json.max_bytes)),
-                        413);
-  }
+  if (std::optional<HttpReply> refusal = OversizedBodyReply(body, config)) return *refusal;
   StatusOr<FamilyRequest> request = DecodeFamilyRequest(body, {config.decode, config.analysis.limits, {}}, deadline);
   if (!request.ok()) return ProblemReply(request.status());
   FamilyOptions options{config.analysis.limits, deadline, request->method, request->margin, {}};

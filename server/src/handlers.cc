@@ -24,16 +24,19 @@ HttpReply ProblemReply(const Status& status, int http_status) {
   return {http_status, kProblemContentType, EncodeProblem(status, http_status)};
 }
 
+std::optional<HttpReply> OversizedBodyReply(std::string_view body, const ServiceConfig& config) {
+  if (body.size() <= config.decode.json.max_bytes) return std::nullopt;
+  return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
+                                    std::to_string(config.decode.json.max_bytes)),
+                      413);
+}
+
 HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, bool pretty) {
   return HandleGLower(body, config, Deadline::In(config.time_limit), pretty);
 }
 
 HttpReply HandleGLower(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
-  if (body.size() > config.decode.json.max_bytes) {
-    return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
-                                      std::to_string(config.decode.json.max_bytes)),
-                        413);
-  }
+  if (std::optional<HttpReply> refusal = OversizedBodyReply(body, config)) return *refusal;
   StatusOr<GLowerRequest> request = DecodeGLowerRequest(body, config.decode, deadline);
   if (!request.ok()) return ProblemReply(request.status());
   return HandleGLowerRequest(*request, config, deadline, pretty);

@@ -35,11 +35,7 @@ HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, bool p
 
 HttpReply HandleSweep(std::string_view body, const ServiceConfig& config, const Deadline& deadline, bool pretty) {
   const auto start = std::chrono::steady_clock::now();
-  if (body.size() > config.decode.json.max_bytes) {
-    return ProblemReply(LimitExceeded("the body has " + std::to_string(body.size()) + " bytes; the limit is " +
-                                      std::to_string(config.decode.json.max_bytes)),
-                        413);
-  }
+  if (std::optional<HttpReply> refusal = OversizedBodyReply(body, config)) return *refusal;
   StatusOr<SweepRequest> sweep = DecodeSweepRequest(body, config.decode, deadline);
   if (!sweep.ok()) return ProblemReply(sweep.status());
   std::vector<std::string> points;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -71,6 +72,11 @@ HttpReply HandleHealth();
 // A problem reply for a Status (used for 404, 413 and exceptions too).
 HttpReply ProblemReply(const Status& status, int http_status);
 inline HttpReply ProblemReply(const Status& status) { return ProblemReply(status, HttpStatusFor(status)); }
+
+// The 413 for a JSON body above --max-body-bytes (config.decode.json.max_bytes); nullopt when it
+// fits. The HTTP layer refuses a declared oversized body before reading it; this is the same
+// limit for callers that hand a body in directly (the CLI, tests).
+std::optional<HttpReply> OversizedBodyReply(std::string_view body, const ServiceConfig& config);
 
 // CLI exit status: 0 answer, 2 invalid input or unsupported request, 3 limit or deadline,
 // 1 internal fault.
