@@ -304,6 +304,11 @@ StatusOr<LoopAtG0> CheckLoopAt(const LoopAnalysis& l, const Rational& g0, const 
     out.robustly_stable = std::nullopt;
     out.reason = "not decided: no vertex or edge member is unstable at this g0, and the method used is only "
                  "sufficient here; \"method\": \"edge\" decides it";
+  } else if (!out.witness && l.found.numeric()) {
+    // Outside a numeric set (ρ ≤ 1 by a sampled margin) and no member shows it: not proven.
+    out.robustly_stable = std::nullopt;
+    out.reason = "not decided: the numeric margin puts this g0 outside the stable set, but no vertex or edge member "
+                 "is unstable at it; \"method\": \"auto\" decides it exactly";
   } else if (!out.witness && out.reason.empty()) {
     out.reason = "the loop fails at this g0 only at an irrational point of an edge, where Δ_{n−1} touches zero "
                  "without changing sign: no member with rational parameters shows it";

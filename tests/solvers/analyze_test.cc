@@ -193,6 +193,26 @@ TEST(AnalyzeVerdictTest, NumericScanWithoutBoundIsUndecided) {
   EXPECT_FALSE(exact.g_lower.has_value());
 }
 
+// A coarse numeric bound (tolerance 5 %) lands above the exact 24.0173; at g0 = 24.05, between
+// the two, the numeric set says "outside" but no member is unstable (the exact set holds 24.05):
+// the verdict is "not decided", never "not robustly stable".
+TEST(AnalyzeVerdictTest, NumericOutsideWithoutAWitnessIsUndecided) {
+  AnalysisOptions options;
+  options.method = Method::kNumeric;
+  options.numeric.relative_tolerance = 0.05;
+  options.at_g0 = {Rational(2405, 100)};
+  StatusOr<AnalysisResult> r = Analyze(testing::PaperProblem(), options);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_TRUE(r->numeric && r->numeric->g_lower);
+  ASSERT_GT(*r->numeric->g_lower, 24.05);  // the premise of the case
+  EXPECT_TRUE(AnalyzeOk(testing::PaperProblem()).set.Contains(Rational(2405, 100)));
+  const AnalysisAtG0& at = r->at_g0[0];
+  EXPECT_FALSE(at.outer.witness.has_value());
+  EXPECT_FALSE(at.outer.robustly_stable.has_value());
+  EXPECT_NE(at.outer.reason.find("not decided"), std::string::npos) << at.outer.reason;
+  EXPECT_FALSE(at.robustly_stable.has_value());
+}
+
 // A non-minimum-phase nominal numerator makes the loop internally unstable for every g0: a verdict.
 TEST(AnalyzeVerdictTest, NonMinimumPhaseNominalNumerator) {
   DobProblem p = testing::PaperProblem();

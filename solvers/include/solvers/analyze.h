@@ -47,7 +47,8 @@ struct AnalysisOptions {
 
 // One loop at one requested bandwidth.
 struct LoopAtG0 {
-  // nullopt: not decided (outside a sufficient method's set, and no member shows instability).
+  // nullopt: not decided (outside a sufficient method's or a numeric set, and no member shows
+  // instability).
   std::optional<bool> robustly_stable = false;
   std::optional<Witness> witness;  // when not robustly stable and a member shows it
   std::string reason;              // when there is no member to show (e.g. a shared unstable factor)
