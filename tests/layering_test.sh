@@ -2,7 +2,8 @@
 # Fails when a module includes a header from a module above it (base ← polynomial ← core ← solvers
 # ← proto ← server), when a public header (<module>/include/) exposes CGAL, cpp-httplib,
 # Boost.Asio, Boost.Beast or nlohmann::json or a private header, or when a module's CMake target
-# puts the repository root on its include path (which would make every header reachable). The
+# puts the repository root on its include path (which would make every header reachable), or when
+# core/ or solvers/ writes a JSON pointer instead of a domain path. The
 # compiler enforces the rest: a module sees only the include/ directories of the modules it links
 # (tests/layering_probe/ proves it). Usage: layering_test.sh SOURCE_DIR
 set -u
@@ -49,6 +50,14 @@ fi
 cgal_units=$(grep -RlE '#include +<CGAL/' base polynomial core solvers proto server --include='*.cc' | wc -l)
 if (( cgal_units > 2 )); then
   echo "layering: $cgal_units translation units include CGAL; keep them few (polynomial/src/real_roots.cc)"
+  fail=1
+fi
+# core/ and solvers/ name fields by domain path (core/domain_path.h); JSON pointers are proto/'s
+# (proto/wire_pointer.h maps them). A string literal that opens like a pointer is a wire leak.
+hits=$(grep -RnE '"/[a-z_]' core solvers --include='*.h' --include='*.cc')
+if [ -n "$hits" ]; then
+  echo "layering: core/ or solvers/ writes a JSON pointer; name the field by domain path instead"
+  echo "$hits"
   fail=1
 fi
 if (( fail == 0 )); then echo "layering: ok"; fi

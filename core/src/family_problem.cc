@@ -1,5 +1,7 @@
 #include "core/family_problem.h"
 
+#include "core/domain_path.h"
+
 #include <algorithm>
 #include <set>
 
@@ -7,21 +9,21 @@ namespace dob {
 
 namespace fv = family_variable;
 
-std::string FamilyProblem::CoefficientPointer(int k) const { return "/coefficients/" + std::to_string(degree() - k); }
+std::string FamilyProblem::CoefficientPath(int k) { return dob::CoefficientPath("coefficients", k); }
 
 Status ValidateFamilyProblem(const FamilyProblem& p, const ProblemLimits& limits) {
-  if (p.coefficients.empty()) return InvalidArgument("the coefficient list is empty", "/coefficients");
+  if (p.coefficients.empty()) return InvalidArgument("the coefficient list is empty", "coefficients");
   if (p.degree() > limits.max_degree) {
     return LimitExceeded("the family has degree " + std::to_string(p.degree()) + " in s; the limit is " +
                              std::to_string(limits.max_degree),
-                         "/coefficients");
+                         "coefficients");
   }
   const int m = static_cast<int>(p.parameters.size());
   if (m > limits.max_parameters) {
     return LimitExceeded("the family has " + std::to_string(m) +
                              " parameters (named ones and interval coefficients); the limit is " +
                              std::to_string(limits.max_parameters),
-                         "/parameters");
+                         "parameters");
   }
   std::set<std::string> names;
   for (const auto& q : p.parameters) {
@@ -32,37 +34,37 @@ Status ValidateFamilyProblem(const FamilyProblem& p, const ProblemLimits& limits
     }
   }
   if (p.free) {
-    if (p.free->name.empty()) return InvalidArgument("the free parameter needs a name", "/free/name");
+    if (p.free->name.empty()) return InvalidArgument("the free parameter needs a name", "free.name");
     if (names.count(p.free->name) != 0) {
-      return InvalidArgument("the free parameter \"" + p.free->name + "\" has the name of a box parameter", "/free/name");
+      return InvalidArgument("the free parameter \"" + p.free->name + "\" has the name of a box parameter", "free.name");
     }
     if (p.free->min && p.free->max && *p.free->min > *p.free->max) {
       return InvalidArgument("range minimum " + ToString(*p.free->min) + " exceeds its maximum " + ToString(*p.free->max),
-                             "/free/range");
+                             "free.range");
     }
   }
   const int nv = fv::kFirstParameter + m;
   for (int k = 0; k <= p.degree(); ++k) {
     const MultiPolynomial& c = p.coefficients[static_cast<std::size_t>(k)];
-    const std::string pointer = p.CoefficientPointer(k);
+    const std::string path = FamilyProblem::CoefficientPath(k);
     if (c.num_variables() != nv) {
       return InvalidArgument("the coefficient has " + std::to_string(c.num_variables()) + " variables, expected " +
                                  std::to_string(nv),
-                             pointer);
+                             path);
     }
-    if (c.DegreeIn(fv::kS) > 0) return InvalidArgument("a coefficient must not depend on s", pointer);
+    if (c.DegreeIn(fv::kS) > 0) return InvalidArgument("a coefficient must not depend on s", path);
     if (!p.free && c.DegreeIn(fv::kG0) > 0) {
-      return InvalidArgument("the coefficient uses a free parameter, but none is declared", pointer);
+      return InvalidArgument("the coefficient uses a free parameter, but none is declared", path);
     }
     if (c.DegreeIn(fv::kG0) > limits.max_degree) {
       return LimitExceeded("the coefficient has degree " + std::to_string(c.DegreeIn(fv::kG0)) + " in the free parameter \"" +
                                p.free->name + "\"; the limit is " + std::to_string(limits.max_degree),
-                           pointer);
+                           path);
     }
   }
   if (p.coefficients.back().is_zero()) {
     return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
-                           p.CoefficientPointer(p.degree()));
+                           FamilyProblem::CoefficientPath(p.degree()));
   }
   return Status::Ok();
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/domain_path.h"
 #include "polynomial/hurwitz.h"
 
 namespace dob {
@@ -33,7 +34,7 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
         continue;
       }
       out.parameters.push_back({std::string(letter) + std::to_string(k),
-                                std::string(base) + "/" + std::to_string(u.degree() - k), c.lo, c.hi});
+                                CoefficientPath(base, k), c.lo, c.hi});
       const auto parameter = static_cast<std::size_t>(fv::kFirstParameter + next++);
       e[parameter] = 1;  // q·s^k
       p.AddTerm(e, 1);
@@ -41,8 +42,8 @@ SymbolicPlant MakeSymbolicPlant(const Plant& plant) {
     }
     return p;
   };
-  out.numerator = build(plant.numerator, "beta", "/plant/numerator");
-  out.denominator = build(plant.denominator, "alpha", "/plant/denominator");
+  out.numerator = build(plant.numerator, "beta", "plant.numerator");
+  out.denominator = build(plant.denominator, "alpha", "plant.denominator");
   return out;
 }
 

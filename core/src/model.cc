@@ -1,19 +1,12 @@
 #include "core/model.h"
 
+#include "core/domain_path.h"
 #include "polynomial/hurwitz.h"
 
 #include <algorithm>
 #include <iterator>
 
 namespace dob {
-namespace {
-
-// Wire pointer of the coefficient of s^k in a polynomial of degree `degree` (descending index).
-std::string CoefficientPointer(const std::string& base, int degree, int k) {
-  return base + "/" + std::to_string(degree - k);
-}
-
-}  // namespace
 
 Controller Controller::Pid(const Rational& kp, const Rational& ki, const Rational& kd) {
   // kp + ki/s + kd·s = (kd s^2 + kp s + ki)/s; with ki = 0 the s cancels: a PD, Cd = 1.
@@ -59,14 +52,14 @@ Status CheckWrittenDegree(const UncertainPolynomial& u, const std::string& field
                                     [](const CoefficientRange& c) { return c.lo == 0 && c.hi == 0; });
   if (all_zero) return InvalidArgument(zero_message, field);
   return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
-                         CoefficientPointer(field, u.degree(), u.degree()));
+                         CoefficientPath(field, u.degree()));
 }
 
 StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& field, const std::string& why_exact,
                                      const std::string& zero_message) {
   for (int k = 0; k <= u.degree(); ++k) {
     if (!u.ascending[static_cast<std::size_t>(k)].is_exact()) {
-      return InvalidArgument("an interval is not allowed here: " + why_exact, CoefficientPointer(field, u.degree(), k));
+      return InvalidArgument("an interval is not allowed here: " + why_exact, CoefficientPath(field, k));
     }
   }
   DOB_RETURN_IF_ERROR(CheckWrittenDegree(u, field, zero_message));
@@ -78,38 +71,38 @@ StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& f
 
 Status ValidateProblem(const DobProblem& p, const ProblemLimits& limits) {
   DOB_RETURN_IF_ERROR(limits.Validate());
-  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.numerator, "/plant/numerator"));
-  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.denominator, "/plant/denominator"));
-  if (p.nominal.numerator.is_zero()) return InvalidArgument("the nominal numerator is zero", "/nominal/numerator");
-  if (p.nominal.denominator.is_zero()) return InvalidArgument("the nominal denominator is zero", "/nominal/denominator");
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.numerator, "plant.numerator"));
+  DOB_RETURN_IF_ERROR(CheckWrittenDegree(p.plant.denominator, "plant.denominator"));
+  if (p.nominal.numerator.is_zero()) return InvalidArgument("the nominal numerator is zero", "nominal.numerator");
+  if (p.nominal.denominator.is_zero()) return InvalidArgument("the nominal denominator is zero", "nominal.denominator");
   if (p.controller.denominator.is_zero()) {
-    return InvalidArgument("the controller denominator is zero", "/controller/denominator");
+    return InvalidArgument("the controller denominator is zero", "controller.denominator");
   }
   if (p.controller.numerator.is_zero()) {
     return InvalidArgument("the controller is zero (C(s) = 0): give a controller with at least one non-zero gain",
-                           "/controller");
+                           "controller");
   }
   Polynomial common = Gcd(p.nominal.numerator, p.nominal.denominator);
   if (common.degree() > 0) {
     return InvalidArgument("the nominal numerator and denominator share the factor " + common.ToString("s") +
                                "; cancel it (a DOb built on a non-minimal nominal model hides that mode)",
-                           "/nominal");
+                           "nominal");
   }
   if (p.dob.order < 1 || p.dob.order > limits.max_dob_order) {
     return InvalidArgument("the DOb order must be an integer from 1 to " + std::to_string(limits.max_dob_order),
-                           "/dob/order");
+                           "dob.order");
   }
   if (!p.dob.denominator.empty()) {
     if (static_cast<int>(p.dob.denominator.size()) != p.dob.order - 1) {
       return InvalidArgument("a DOb filter of order " + std::to_string(p.dob.order) + " has " +
                                  std::to_string(p.dob.order - 1) + " free denominator coefficients [c_{n−1}, …, c_1]; got " +
                                  std::to_string(p.dob.denominator.size()),
-                             "/dob/denominator");
+                             "dob.denominator");
     }
     if (!IsHurwitz(p.dob.NormalisedDenominator())) {
       return InvalidArgument("the DOb filter's denominator t^n + c_{n−1}t^{n−1} + … + c_1 t + 1 is not Hurwitz: Q would "
                              "hide an unstable mode for every g0",
-                             "/dob/denominator");
+                             "dob.denominator");
     }
   }
   int parameters = 0;
@@ -119,7 +112,7 @@ Status ValidateProblem(const DobProblem& p, const ProblemLimits& limits) {
   if (parameters > limits.max_parameters) {
     return LimitExceeded("the plant has " + std::to_string(parameters) + " uncertain coefficients; the limit is " +
                              std::to_string(limits.max_parameters),
-                         "/plant");
+                         "plant");
   }
   // Degree of P_o = deg Cd + deg Nn + max(deg D + n, deg N + deg Dn) (an upper bound; cancellation can only
   // lower it), with the numerator of C possibly dominating.
@@ -130,19 +123,26 @@ Status ValidateProblem(const DobProblem& p, const ProblemLimits& limits) {
                              p.plant.numerator.degree() + p.nominal.numerator.degree() + p.controller.numerator.degree() + n);
   if (std::max(inner, outer) > limits.max_degree) {
     // Point at the polynomial that contributes most to the degree.
-    const std::pair<int, const char*> parts[] = {
-        {p.plant.denominator.degree(), "/plant/denominator"}, {p.plant.numerator.degree(), "/plant/numerator"},
-        {p.nominal.denominator.degree(), "/nominal/denominator"}, {p.nominal.numerator.degree(), "/nominal/numerator"},
-        {p.controller.denominator.degree(), "/controller/denominator"},
-        {p.controller.numerator.degree(), "/controller/numerator"}, {p.dob.order, "/dob/order"}};
-    const auto* largest = std::max_element(std::begin(parts), std::end(parts),
-                                           [](const auto& a, const auto& b) { return a.first < b.first; });
+    struct Part {
+      int degree;
+      const char* path;
+      const char* name;
+    };
+    const Part parts[] = {{p.plant.denominator.degree(), "plant.denominator", "the plant's denominator"},
+                          {p.plant.numerator.degree(), "plant.numerator", "the plant's numerator"},
+                          {p.nominal.denominator.degree(), "nominal.denominator", "the nominal denominator"},
+                          {p.nominal.numerator.degree(), "nominal.numerator", "the nominal numerator"},
+                          {p.controller.denominator.degree(), "controller.denominator", "the controller's denominator"},
+                          {p.controller.numerator.degree(), "controller.numerator", "the controller's numerator"},
+                          {p.dob.order, "dob.order", "the DOb order"}};
+    const Part* largest = std::max_element(std::begin(parts), std::end(parts),
+                                           [](const Part& a, const Part& b) { return a.degree < b.degree; });
     return LimitExceeded("the characteristic polynomials would have degree " + std::to_string(std::max(inner, outer)) +
                              "; the limit is " + std::to_string(limits.max_degree) + " (the largest contribution: " +
-                             largest->second + ", degree " + std::to_string(largest->first) + ")",
-                         largest->second);
+                             largest->name + ", degree " + std::to_string(largest->degree) + ")",
+                         largest->path);
   }
-  if (p.require.empty()) return InvalidArgument("require must name at least one loop", "/require");
+  if (p.require.empty()) return InvalidArgument("require must name at least one loop", "require");
   return Status::Ok();
 }
 

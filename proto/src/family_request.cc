@@ -1,5 +1,6 @@
 #include "proto/family_request.h"
 
+#include "core/domain_path.h"
 #include "detail/json_fields.h"
 
 #include <algorithm>
@@ -159,7 +160,7 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
                                pointer);
       }
       DOB_ASSIGN_OR_RETURN(auto range, DecodeInterval(value, pointer, number));
-      problem.parameters.push_back({name, pointer, range.first, range.second});
+      problem.parameters.push_back({name, MemberPath("parameters", name), range.first, range.second});
       used.insert(name);
     }
   }
@@ -201,7 +202,8 @@ StatusOr<FamilyRequest> DecodeFamilyRequest(const JsonNode& root, const FamilyDe
       case JsonNode::Kind::kArray: {
         DOB_ASSIGN_OR_RETURN(auto range, DecodeInterval(c, pointer, number));
         const int index = static_cast<int>(problem.parameters.size());
-        problem.parameters.push_back({FreshName(degree - i, used), pointer, range.first, range.second});
+        problem.parameters.push_back(
+            {FreshName(degree - i, used), FamilyProblem::CoefficientPath(degree - i), range.first, range.second});
         descending.push_back(MultiPolynomial::Variable(num_variables, fv::kFirstParameter + index));
         break;
       }

@@ -125,7 +125,8 @@ json MarginJson(const Margin& m) {
 
 }  // namespace
 
-StatusOr<std::string> EncodeFamilyResult(const FamilyResult& r, int indent, const Deadline& deadline) {
+StatusOr<std::string> EncodeFamilyResult(const FamilyResult& r, const WrittenDegrees& written, int indent,
+                                         const Deadline& deadline) {
   constexpr const char* kStage = "the encoding of the response";
   DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   json out;
@@ -155,7 +156,7 @@ StatusOr<std::string> EncodeFamilyResult(const FamilyResult& r, int indent, cons
   out["characteristic_polynomial"] = std::move(coefficients);
   json parameters = json::array();
   for (const auto& p : r.family.parameters) {
-    parameters.push_back(json{{"name", p.name}, {"origin", p.origin}, {"interval", {ToString(p.lo), ToString(p.hi)}}});
+    parameters.push_back(json{{"name", p.name}, {"origin", WirePointer(p.origin, written)}, {"interval", {ToString(p.lo), ToString(p.hi)}}});
   }
   out["parameters"] = std::move(parameters);
   out["notes"] = r.notes;

@@ -1,6 +1,7 @@
 #include "proto/request.h"
 
 #include "detail/json_fields.h"
+#include "proto/wire_pointer.h"
 
 #include <algorithm>
 #include <climits>
@@ -53,12 +54,16 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, const
   return u;
 }
 
-// An exact polynomial: read as written, then held to the model's rule (core/model.h ExactPolynomial).
-StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, const std::string& pointer, const DecodeLimits& limits,
+// An exact polynomial at domain path `path`: read as written, then held to the model's rule
+// (core/model.h ExactPolynomial), whose error names a domain path, mapped with the degree just read.
+StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, std::string_view path, const DecodeLimits& limits,
                                            const char* why_exact, const Deadline& deadline,
                                            const char* zero_message = "the polynomial is zero") {
-  DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, pointer, limits, deadline));
-  return ExactPolynomial(std::move(u), pointer, why_exact, zero_message);
+  DOB_ASSIGN_OR_RETURN(UncertainPolynomial u, DecodeUncertainPolynomial(n, WirePointer(path, {}), limits, deadline));
+  const int degree = u.degree();
+  StatusOr<Polynomial> exact = ExactPolynomial(std::move(u), std::string(path), why_exact, zero_message);
+  if (!exact.ok()) return WireStatus(exact.status(), {{{path, degree}}});
+  return exact;
 }
 
 StatusOr<Plant> DecodePlant(const JsonNode& n, const DecodeLimits& limits, const Deadline& deadline) {
@@ -78,9 +83,9 @@ StatusOr<NominalModel> DecodeNominal(const JsonNode& n, const DecodeLimits& limi
   const char* why = "the nominal model Gn is what the DOb inverts, so it must be exact";
   NominalModel nominal;
   DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/nominal", "numerator"));
-  DOB_ASSIGN_OR_RETURN(nominal.numerator, DecodeExactPolynomial(*num, "/nominal/numerator", limits, why, deadline));
+  DOB_ASSIGN_OR_RETURN(nominal.numerator, DecodeExactPolynomial(*num, "nominal.numerator", limits, why, deadline));
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/nominal", "denominator"));
-  DOB_ASSIGN_OR_RETURN(nominal.denominator, DecodeExactPolynomial(*den, "/nominal/denominator", limits, why, deadline));
+  DOB_ASSIGN_OR_RETURN(nominal.denominator, DecodeExactPolynomial(*den, "nominal.denominator", limits, why, deadline));
   return nominal;
 }
 
@@ -112,8 +117,8 @@ StatusOr<Controller> DecodeController(const JsonNode& n, const DecodeLimits& lim
   Controller c;
   DOB_ASSIGN_OR_RETURN(const JsonNode* num, RequiredMember(n, "/controller", "numerator"));
   DOB_ASSIGN_OR_RETURN(const JsonNode* den, RequiredMember(n, "/controller", "denominator"));
-  DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "/controller/numerator", limits, why, deadline));
-  DOB_ASSIGN_OR_RETURN(c.denominator, DecodeExactPolynomial(*den, "/controller/denominator", limits, why, deadline,
+  DOB_ASSIGN_OR_RETURN(c.numerator, DecodeExactPolynomial(*num, "controller.numerator", limits, why, deadline));
+  DOB_ASSIGN_OR_RETURN(c.denominator, DecodeExactPolynomial(*den, "controller.denominator", limits, why, deadline,
                                                             "the controller denominator is zero: C(s) would be undefined"));
   return c;
 }

@@ -105,7 +105,7 @@ json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
 // gets placeholder forms, so the JSON built so far is thrown away by the caller, never sent.
 class ResponseWriter {
  public:
-  explicit ResponseWriter(const Deadline& deadline) : deadline_(deadline) {}
+  ResponseWriter(const Deadline& deadline, const WrittenDegrees& written) : deadline_(deadline), written_(written) {}
 
   const Forms& ExactForms(const AlgebraicNumber& x) {
     const detail::ExactFormsMemo::Entry* e = Entry(x);
@@ -159,6 +159,7 @@ class ResponseWriter {
   static inline const detail::ExactFormsMemo::Entry kPlaceholder{AlgebraicNumber(), AlgebraicNumber(),
                                                                    Forms{0, json(nullptr)}};
   const Deadline& deadline_;
+  const WrittenDegrees& written_;
   Status status_;
   detail::ExactFormsMemo memo_;
 };
@@ -207,7 +208,7 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
   for (const auto& p : l.family.parameters) {
     json parameter = ObjectFor(3);
     Put(parameter, "name", p.name);
-    Put(parameter, "origin", p.origin);
+    Put(parameter, "origin", WirePointer(p.origin, written_));
     json interval = json::array();
     interval.push_back(ToString(p.lo));
     interval.push_back(ToString(p.hi));
@@ -313,9 +314,10 @@ json PlotsJson(const AnalysisResult& r, const PlotData& p) {
               {"stable_set", sets}};
 }
 
-StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, int indent, const PlotData* plots, const Deadline& deadline) {
+StatusOr<std::string> EncodeAnalysis(const AnalysisResult& r, const WrittenDegrees& written, int indent,
+                                     const PlotData* plots, const Deadline& deadline) {
   constexpr const char* kStage = "the encoding of the response";
-  ResponseWriter writer(deadline);
+  ResponseWriter writer(deadline, written);
   if (!writer.Check(kStage)) return writer.status();
   json out = ObjectFor(20);
   if (r.numeric) {

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "proto/response.h"
+#include "proto/wire_pointer.h"
 #include "server/problem.h"
 
 namespace dob {
@@ -52,8 +53,9 @@ AnalysisOptions AnalysisOptionsFor(const GLowerRequest& request, const ServiceCo
 
 HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig& config, const Deadline& deadline,
                               bool pretty) {
+  const WrittenDegrees written = WrittenDegreesOf(request.problem);
   StatusOr<AnalysisResult> result = Analyze(request.problem, AnalysisOptionsFor(request, config, deadline));
-  if (!result.ok()) return ProblemReply(result.status());
+  if (!result.ok()) return ProblemReply(WireStatus(result.status(), written));
   std::optional<PlotData> plots;
   if (request.plots) {
     PlotOptions plot_options;
@@ -62,10 +64,10 @@ HttpReply HandleGLowerRequest(const GLowerRequest& request, const ServiceConfig&
       for (const Rational& g0 : list) plot_options.at_g0.push_back(ToDouble(g0));
     }
     StatusOr<PlotData> made = MakePlots(*result, plot_options, deadline);
-    if (!made.ok()) return ProblemReply(made.status());
+    if (!made.ok()) return ProblemReply(WireStatus(made.status(), written));
     plots = std::move(made).value();
   }
-  StatusOr<std::string> body = EncodeAnalysis(*result, pretty ? 2 : -1, plots ? &*plots : nullptr, deadline);
+  StatusOr<std::string> body = EncodeAnalysis(*result, written, pretty ? 2 : -1, plots ? &*plots : nullptr, deadline);
   if (!body.ok()) return ProblemReply(body.status());
   return {200, kJsonContentType, std::move(body).value()};
 }

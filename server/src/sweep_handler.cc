@@ -8,6 +8,7 @@
 #include "proto/response.h"
 #include "server/problem.h"
 #include "proto/sweep.h"
+#include "proto/wire_pointer.h"
 #include "server/ordered_runner.h"
 
 namespace dob {
@@ -18,7 +19,10 @@ std::string AnswerSweepPoint(const SweepRequest& sweep, const SweepValue& value,
     StatusOr<GLowerRequest> request = DecodeSweepPoint(sweep, value, config.decode, deadline);
     if (!request.ok()) return EncodeSweepPointError(value, EncodeProblem(request.status()));
     StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptionsFor(*request, config, deadline));
-    if (!result.ok()) return EncodeSweepPointError(value, EncodeProblem(result.status()));
+    // The point's request sits under "base".
+    if (!result.ok()) {
+      return EncodeSweepPointError(value, EncodeProblem(WireStatus(result.status(), WrittenDegreesOf(request->problem), "/base")));
+    }
     StatusOr<std::string> point = EncodeSweepPoint(value, *result, deadline);
     if (!point.ok()) return EncodeSweepPointError(value, EncodeProblem(point.status()));
     return std::move(point).value();

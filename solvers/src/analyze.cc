@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/domain_path.h"
 #include "core/loop.h"
 #include "polynomial/hurwitz.h"
 #include "base/deadline.h"
@@ -48,13 +49,13 @@ SetStanding AnalysisResult::standing() const {
 
 Status AnalysisOptions::Validate() const {
   DOB_RETURN_IF_ERROR(limits.Validate());
-  if (at_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in at_g0", "/at_g0");
+  if (at_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in at_g0", "at_g0");
   for (std::size_t i = 0; i < at_g0.size(); ++i) {
-    if (at_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", "/at_g0/" + std::to_string(i));
+    if (at_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", ItemPath("at_g0", i));
   }
-  if (margins_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in margins/g0", "/margins/g0");
+  if (margins_g0.size() > 100) return LimitExceeded("at most 100 bandwidths in margins/g0", "margins.g0");
   for (std::size_t i = 0; i < margins_g0.size(); ++i) {
-    if (margins_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", "/margins/g0/" + std::to_string(i));
+    if (margins_g0[i] <= 0) return InvalidArgument("a bandwidth g0 must be positive", ItemPath("margins.g0", i));
   }
   return Status::Ok();
 }
@@ -113,11 +114,11 @@ StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops
     return Unsupported(std::string("the ") + name + " loop has " + FamilyStructureName(a.structure) +
                            " structure: neither Kharitonov's nor the Edge theorem is exact for it, and the numeric "
                            "path is not available yet",
-                       "/method");
+                       "method");
   }
   const StableSetMethod& solver = StableSetMethodFor(*chosen);
   if (Status limits = solver.CheckLimits(a.family, options.limits); !limits.ok()) {
-    return LimitExceeded("the " + name + " loop has " + limits.message(), "/plant");
+    return LimitExceeded("the " + name + " loop has " + limits.message(), "plant");
   }
   a.found = solver.Empty(a.structure);  // what a never-stable loop reports: the method did not run
 

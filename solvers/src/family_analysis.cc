@@ -471,7 +471,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
   if (options.margin && problem.free) {
     return InvalidArgument("a margin needs a family without a free parameter: ρ scales the parameter box at one "
                            "member of the family; drop \"free\" or fix its value",
-                           "/margin");
+                           "margin");
   }
   const Deadline& deadline = options.deadline;
 
@@ -525,7 +525,7 @@ StatusOr<FamilyResult> AnalyzeFamily(const FamilyProblem& problem, const FamilyO
   const Method method = *ChooseMethod(Method::kAuto, result.structure);
   result.method = method;
   if (Status limits = StableSetMethodFor(method).CheckLimits(family, options.limits); !limits.ok()) {
-    return LimitExceeded("the family is affine in " + limits.message(), "/parameters");
+    return LimitExceeded("the family is affine in " + limits.message(), "parameters");
   }
   result.exact = true;
 

@@ -170,7 +170,7 @@ void BM_EncodePaperInterval(benchmark::State& state) {
   dob::StatusOr<dob::AnalysisResult> result = dob::Analyze(request->problem, options);
   if (!result.ok()) return Fail(state, "Analyze: " + result.status().message());
   for (auto _ : state) {
-    std::string json = dob::EncodeAnalysis(*result).value();
+    std::string json = dob::EncodeAnalysis(*result, dob::WrittenDegreesOf(request->problem)).value();
     benchmark::DoNotOptimize(json);
   }
   state.SetItemsProcessed(state.iterations());

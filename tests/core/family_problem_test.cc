@@ -16,21 +16,21 @@ TEST(ValidateFamilyProblemTest, RefusesWithTheField) {
   EXPECT_TRUE(ValidateFamilyProblem(Problem({"1", "q", "1"}, {{"q", 1, 2}}), limits).ok());
   const Status zero_lead = ValidateFamilyProblem(Problem({"0", "1", "1"}), limits);
   EXPECT_EQ(zero_lead.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(zero_lead.field(), "/coefficients/0");  // the wire's index: descending
+  EXPECT_EQ(zero_lead.field(), "coefficients[s^2]");  // by power of s: the wire's index is proto's
   // Zero as written, before constants are substituted: q1 − q1 (moved here from the decoder's test).
   const Status cancelled = ValidateFamilyProblem(Problem({"q1 - q1", "1"}, {{"q1", 0, 1}}), limits);
   EXPECT_EQ(cancelled.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(cancelled.field(), "/coefficients/0");
+  EXPECT_EQ(cancelled.field(), "coefficients[s^1]");
   EXPECT_NE(cancelled.message().find("leading coefficient is zero"), std::string::npos) << cancelled.message();
   const Status backwards = ValidateFamilyProblem(Problem({"1", "q", "1"}, {{"q", 2, 1}}), limits);
   EXPECT_EQ(backwards.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(backwards.field(), "/parameters/q");
+  EXPECT_EQ(backwards.field(), "parameters.q");
   FamilyProblem same_name = Problem({"1", "q", "1"}, {{"q", 1, 2}});
   same_name.parameters.push_back(same_name.parameters[0]);  // names are checked before the coefficients
   const Status twice = ValidateFamilyProblem(same_name, limits);
   EXPECT_NE(twice.message().find("used twice"), std::string::npos) << twice.message();
   const Status undeclared = ValidateFamilyProblem(Problem({"1", "g", "1"}), limits);
-  EXPECT_EQ(undeclared.field(), "/coefficients/1");
+  EXPECT_EQ(undeclared.field(), "coefficients[s^1]");
   ProblemLimits small;
   small.max_degree = 1;
   EXPECT_EQ(ValidateFamilyProblem(Problem({"1", "1", "1"}), small).code(), StatusCode::kLimitExceeded);

@@ -26,7 +26,7 @@ FamilyProblem Problem(const std::vector<std::string>& descending, const std::vec
   FamilyProblem p;
   std::vector<std::string> names = {"s", "g"};
   for (const auto& b : boxes) {
-    p.parameters.push_back({b.name, "/parameters/" + b.name, b.lo, b.hi});
+    p.parameters.push_back({b.name, "parameters." + b.name, b.lo, b.hi});
     names.push_back(b.name);
   }
   if (free) p.free = FreeParameter{"g", free->first, free->second};

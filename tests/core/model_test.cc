@@ -30,7 +30,7 @@ TEST(ValidateProblemTest, CommonFactorInNominalModel) {
   p.nominal.denominator = Polynomial({2, 3, 1});    // (s + 1)(s + 2)
   Status s = ValidateProblem(p, {});
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(s.field(), "/nominal");
+  EXPECT_EQ(s.field(), "nominal");
   EXPECT_NE(s.message().find("s + 2"), std::string::npos) << s.message();
 }
 
@@ -39,7 +39,7 @@ TEST(ValidateProblemTest, ZeroLeadingPlantCoefficientNamesTheField) {
   p.plant.denominator.ascending.back() = testing::Exact(0);
   Status s = ValidateProblem(p, {});
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(s.field(), "/plant/denominator/0");  // descending wire index of s^2
+  EXPECT_EQ(s.field(), "plant.denominator[s^2]");  // by power of s: the wire's index is proto's
 }
 
 TEST(ValidateProblemTest, Limits) {
@@ -52,13 +52,13 @@ TEST(ValidateProblemTest, Limits) {
   EXPECT_EQ(ValidateProblem(p, limits).code(), StatusCode::kLimitExceeded);
   p = PaperProblem();
   p.dob.order = 0;
-  EXPECT_EQ(ValidateProblem(p, {}).field(), "/dob/order");
+  EXPECT_EQ(ValidateProblem(p, {}).field(), "dob.order");
   p = PaperProblem();
   p.require.clear();
-  EXPECT_EQ(ValidateProblem(p, {}).field(), "/require");
+  EXPECT_EQ(ValidateProblem(p, {}).field(), "require");
   p = PaperProblem();
   p.controller.denominator = Polynomial();
-  EXPECT_EQ(ValidateProblem(p, {}).field(), "/controller/denominator");
+  EXPECT_EQ(ValidateProblem(p, {}).field(), "controller.denominator");
 }
 
 }  // namespace

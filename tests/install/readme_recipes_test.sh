@@ -119,7 +119,12 @@ rm -f results.ndjson
 if DOB_MAX_BATCH_LINES=999 bash -e -c "$cli_recipe" >/dev/null 2>"$tmp/cli.err"; then
   fail "CLI recipe: exit 0 although every chunk was refused"
 fi
-grep -q 'the limit is 999' "$tmp/cli.err" || fail "CLI recipe: the refusal is not on stderr: $(head -c 300 "$tmp/cli.err")"
+# parallel names the failed chunk; dob-analyze's own reason follows unless --halt now killed an
+# earlier chunk first and --keep-order held the reason back with it (docs/api.md says so).
+grep -q 'This job failed' "$tmp/cli.err" || fail "CLI recipe: parallel did not name the refused chunk: $(head -c 300 "$tmp/cli.err")"
+if grep -q 'dob-analyze:' "$tmp/cli.err"; then
+  grep -q 'the limit is 999' "$tmp/cli.err" || fail "CLI recipe: the refusal gives another reason: $(head -c 300 "$tmp/cli.err")"
+fi
 
 # 4. GNU parallel with curl against dob-server (on a free port; it prints where it listens).
 dob-server --host 127.0.0.1 --port 0 --quiet 2>"$tmp/server.err" &
@@ -140,10 +145,15 @@ else
   check_results "curl recipe" results.ndjson
   rm -f results.ndjson
   # A chunk the server refuses (here: a route that does not exist, 404) must fail the run.
-  if DOB_URL=http://127.0.0.1:$port/no-such-route bash -e -c "$curl_recipe" 2>/dev/null; then
+  # parallel names the failed chunk on stderr; its problem reaches the results unless --halt now
+  # killed an earlier chunk first (--keep-order then holds the later output back): api.md says so.
+  if DOB_URL=http://127.0.0.1:$port/no-such-route bash -e -c "$curl_recipe" 2>"$tmp/refused.err"; then
     fail "curl recipe: exit 0 although every chunk was refused"
   fi
-  grep -q '"status":404' results.ndjson || fail "curl recipe: the problem answer is not in the results"
+  grep -q 'This job failed' "$tmp/refused.err" || fail "curl recipe: parallel did not name the refused chunk: $(head -c 300 "$tmp/refused.err")"
+  if [ -s results.ndjson ]; then
+    grep -q '"status":404' results.ndjson || fail "curl recipe: the results hold something other than the refusal"
+  fi
   rm -f results.ndjson
 fi
 

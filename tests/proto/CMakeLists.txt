@@ -1,6 +1,6 @@
 # tests/proto — the wire: JSON reader, request decoder, response/problem encoders.
 dob_add_test(proto_json_reader_test SOURCES json_reader_test.cc LIBS dob::proto)
-dob_add_test(proto_request_test SOURCES request_test.cc LIBS dob::proto)
+dob_add_test(proto_request_test SOURCES request_test.cc wire_pointer_test.cc LIBS dob::proto)
 dob_add_test(proto_response_test SOURCES response_test.cc LIBS dob::proto nlohmann_json::nlohmann_json)
 dob_add_test(proto_family_test SOURCES family_request_test.cc family_response_test.cc
              LIBS dob::proto nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 // ascending coefficients, the family layout of core/family.h), and every bad input is a Status
 // with the JSON pointer of the offending field.
 #include "proto/family_request.h"
+#include "proto/wire_pointer.h"
 
 #include <chrono>
 
@@ -41,11 +42,13 @@ TEST(FamilyRequestTest, ReadmeExampleDecodesExactly) {
   EXPECT_EQ(p.parameters[1].name, "q2");
   EXPECT_EQ(p.parameters[1].lo, MakeRational(1, 2));
   EXPECT_EQ(p.parameters[1].hi, 2);
-  EXPECT_EQ(p.parameters[1].origin, "/parameters/q2");
+  EXPECT_EQ(p.parameters[1].origin, "parameters.q2");
+  EXPECT_EQ(WirePointer(p.parameters[1].origin, WrittenDegreesOf(p)), "/parameters/q2");
   EXPECT_EQ(p.parameters[2].name, "q3");
   // The interval coefficient multiplies s^1: "c1", from /coefficients/2.
   EXPECT_EQ(p.parameters[3].name, "c1");
-  EXPECT_EQ(p.parameters[3].origin, "/coefficients/2");
+  EXPECT_EQ(p.parameters[3].origin, "coefficients[s^1]");
+  EXPECT_EQ(WirePointer(p.parameters[3].origin, WrittenDegreesOf(p)), "/coefficients/2");
   EXPECT_EQ(p.parameters[3].lo, 1);
   EXPECT_EQ(p.parameters[3].hi, 2);
   ASSERT_TRUE(p.free.has_value());

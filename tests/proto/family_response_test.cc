@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "proto/family_request.h"
@@ -23,7 +25,18 @@ Json Answer(const std::string& body) {
   StatusOr<FamilyResult> r = AnalyzeFamily(p->problem, options);
   EXPECT_TRUE(r.ok()) << r.status().message();
   if (!r.ok()) return Json();
-  return Json::parse(EncodeFamilyResult(*r).value());
+  return Json::parse(EncodeFamilyResult(*r, WrittenDegreesOf(p->problem)).value());
+}
+
+// A parameter's origin is its pointer in the request as written: the interval at index 1 of a
+// cubic multiplies s^2 ("c2").
+TEST(FamilyResponseTest, ParameterOriginsArePointersIntoTheRequest) {
+  Json j = Answer(R"({"coefficients": [1, [2, 3], "q", 1], "parameters": {"q": [4, 5]}})");
+  ASSERT_EQ(j["parameters"].size(), 2u);
+  std::map<std::string, std::string> origin;
+  for (const Json& p : j["parameters"]) origin[p["name"]] = p["origin"];
+  EXPECT_EQ(origin["q"], "/parameters/q");
+  EXPECT_EQ(origin["c2"], "/coefficients/1");
 }
 
 // s³ + g s² + s + 1 on [0, 5]: (1, 5] by Routh (g > 1).
@@ -196,9 +209,9 @@ TEST(FamilyResponseTest, EncodingKeepsTheDeadline) {
   ASSERT_TRUE(p.ok());
   StatusOr<FamilyResult> r = AnalyzeFamily(p->problem, FamilyOptions{});
   ASSERT_TRUE(r.ok());
-  EXPECT_EQ(EncodeFamilyResult(*r, -1, Deadline::In(std::chrono::milliseconds(0))).status().code(),
+  EXPECT_EQ(EncodeFamilyResult(*r, WrittenDegreesOf(p->problem), -1, Deadline::In(std::chrono::milliseconds(0))).status().code(),
             StatusCode::kDeadlineExceeded);
-  EXPECT_TRUE(EncodeFamilyResult(*r, -1, Deadline::In(std::chrono::hours(1))).ok());
+  EXPECT_TRUE(EncodeFamilyResult(*r, WrittenDegreesOf(p->problem), -1, Deadline::In(std::chrono::hours(1))).ok());
 }
 
 }  // namespace

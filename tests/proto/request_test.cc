@@ -1,6 +1,7 @@
 // Tests of proto/request.h: the v1 request decodes exactly, from descending wire order to the
 // ascending core types, with the documented defaults.
 #include "proto/request.h"
+#include "proto/wire_pointer.h"
 
 #include <atomic>
 #include <chrono>
@@ -170,21 +171,22 @@ TEST(RequestTest, NumericPathFieldErrorsPointAtTheField) {
 
 // What the bandwidths mean — each > 0, at most 100 — is checked once, by Analyze
 // (AnalysisOptions::Validate); the decoder reads them as they are and the refusal still names the
-// field.
+// field: by domain path, which proto/wire_pointer.h maps to the pointer.
 TEST(RequestTest, BandwidthMeaningIsAnalyzesWithTheField) {
   std::string many = R"(, "margins": {"g0": [1)";
   for (int i = 0; i < 100; ++i) many += ", 1";
-  const std::vector<std::tuple<std::string, StatusCode, std::string>> cases = {
-      {R"(, "margins": {"g0": [0]})", StatusCode::kInvalidArgument, "/margins/g0/0"},
-      {R"(, "margins": {"g0": [1, -2]})", StatusCode::kInvalidArgument, "/margins/g0/1"},
-      {R"(, "at_g0": [3, 0])", StatusCode::kInvalidArgument, "/at_g0/1"},
-      {many + "]}", StatusCode::kLimitExceeded, "/margins/g0"},
+  const std::vector<std::tuple<std::string, StatusCode, std::string, std::string>> cases = {
+      {R"(, "margins": {"g0": [0]})", StatusCode::kInvalidArgument, "margins.g0[0]", "/margins/g0/0"},
+      {R"(, "margins": {"g0": [1, -2]})", StatusCode::kInvalidArgument, "margins.g0[1]", "/margins/g0/1"},
+      {R"(, "at_g0": [3, 0])", StatusCode::kInvalidArgument, "at_g0[1]", "/at_g0/1"},
+      {many + "]}", StatusCode::kLimitExceeded, "margins.g0", "/margins/g0"},
   };
-  for (const auto& [extra, code, pointer] : cases) {
+  for (const auto& [extra, code, path, pointer] : cases) {
     const GLowerRequest r = MustDecode(Body(kPid, extra));
     const Status s = Analyze(r.problem, r.options).status();
     EXPECT_EQ(s.code(), code) << extra << ": " << s.message();
-    EXPECT_EQ(s.field(), pointer) << extra << ": " << s.message();
+    EXPECT_EQ(s.field(), path) << extra << ": " << s.message();
+    EXPECT_EQ(WireStatus(s, WrittenDegreesOf(r.problem)).field(), pointer) << extra;
   }
 }
 

@@ -3,6 +3,7 @@
 #include "proto/response.h"
 
 #include <gtest/gtest.h>
+#include <map>
 
 #include "tests/test_files.h"
 
@@ -58,8 +59,8 @@ class PaperIntervalResponse : public ::testing::Test {
     options.method = request->options.method;
     StatusOr<AnalysisResult> result = Analyze(request->problem, options);
     ASSERT_TRUE(result.ok()) << result.status().message();
-    text_ = new std::string(EncodeAnalysis(*result).value());
-    pretty_ = new std::string(EncodeAnalysis(*result, 2).value());
+    text_ = new std::string(EncodeAnalysis(*result, WrittenDegreesOf(request->problem)).value());
+    pretty_ = new std::string(EncodeAnalysis(*result, WrittenDegreesOf(request->problem), 2).value());
     doc_ = new json(json::parse(*text_));
   }
   static void TearDownTestSuite() {
@@ -107,6 +108,20 @@ TEST_F(PaperIntervalResponse, RequiredFieldsPresent) {
   }
   EXPECT_EQ(d["exact"], true);
   EXPECT_EQ(d["conservative"], false);
+}
+
+// Each parameter names the coefficient it came from by its pointer in the request as written
+// (descending): alpha_k multiplies s^k, so alpha2 = [0.2, 8] is /plant/denominator/0.
+TEST_F(PaperIntervalResponse, ParameterOriginsArePointersIntoTheRequest) {
+  for (const char* loop : {"inner", "outer"}) {
+    const json& parameters = doc()["loops"][loop]["parameters"];
+    ASSERT_EQ(parameters.size(), 3u) << loop;
+    std::map<std::string, std::pair<std::string, json>> by_name;
+    for (const json& p : parameters) by_name[p["name"]] = {p["origin"], p["interval"]};
+    EXPECT_EQ(by_name["alpha2"], std::make_pair(std::string("/plant/denominator/0"), json::array({"1/5", "8"}))) << loop;
+    EXPECT_EQ(by_name["alpha1"], std::make_pair(std::string("/plant/denominator/1"), json::array({"3", "15"}))) << loop;
+    EXPECT_EQ(by_name["alpha0"], std::make_pair(std::string("/plant/denominator/2"), json::array({"12", "32"}))) << loop;
+  }
 }
 
 // Inner loop: g_lower = (31 + √889)/4 (paper: 16 rad/s rounded up).
@@ -208,7 +223,7 @@ json NumericDoc() {
   PlotOptions plot_options;
   plot_options.point_budget = 20;
   const PlotData plots = MakePlots(*result, plot_options).value();
-  return json::parse(EncodeAnalysis(*result, -1, &plots).value());
+  return json::parse(EncodeAnalysis(*result, WrittenDegreesOf(request->problem), -1, &plots).value());
 }
 
 TEST(NumericResponseTest, NumericGLowerSaysItIsNumeric) {
@@ -301,18 +316,18 @@ TEST(EncodeAnalysisTest, EncodingKeepsTheDeadline) {
   ASSERT_TRUE(request.ok());
   StatusOr<AnalysisResult> result = Analyze(request->problem, AnalysisOptions{});
   ASSERT_TRUE(result.ok());
-  StatusOr<std::string> passed = EncodeAnalysis(*result, -1, nullptr, Deadline::In(std::chrono::milliseconds(0)));
+  StatusOr<std::string> passed = EncodeAnalysis(*result, WrittenDegreesOf(request->problem), -1, nullptr, Deadline::In(std::chrono::milliseconds(0)));
   EXPECT_EQ(passed.status().code(), StatusCode::kDeadlineExceeded);
   auto flag = std::make_shared<std::atomic<bool>>(true);
   StatusOr<std::string> cancelled =
-      EncodeAnalysis(*result, -1, nullptr, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), flag));
+      EncodeAnalysis(*result, WrittenDegreesOf(request->problem), -1, nullptr, Deadline::At(Deadline::Clock::now() + std::chrono::hours(1), flag));
   EXPECT_EQ(cancelled.status().code(), StatusCode::kDeadlineExceeded);
   EXPECT_NE(cancelled.status().message().find("client went away"), std::string::npos);
   EXPECT_EQ(MakePlots(*result, PlotOptions{}, Deadline::In(std::chrono::milliseconds(0))).status().code(),
             StatusCode::kDeadlineExceeded);
-  StatusOr<std::string> in_time = EncodeAnalysis(*result, -1, nullptr, Deadline::In(std::chrono::hours(1)));
+  StatusOr<std::string> in_time = EncodeAnalysis(*result, WrittenDegreesOf(request->problem), -1, nullptr, Deadline::In(std::chrono::hours(1)));
   ASSERT_TRUE(in_time.ok());
-  EXPECT_EQ(*in_time, EncodeAnalysis(*result).value());
+  EXPECT_EQ(*in_time, EncodeAnalysis(*result, WrittenDegreesOf(request->problem)).value());
 }
 
 }  // namespace

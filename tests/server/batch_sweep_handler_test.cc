@@ -287,6 +287,19 @@ TEST(HandleSweep, IntervalBoundAndFailingPoint) {
   EXPECT_TRUE(j["points"][2]["g_lower"].is_number());
 }
 
+// A point the analysis refuses (here the model's written-degree rule, core/model.h, as a domain
+// path) names its field below /base too, counted in the wire's descending order.
+TEST(HandleSweep, AnalysisRefusalPointsBelowBase) {
+  HttpReply reply = HandleSweep(SweepBody(Json{{"path", "/plant/numerator/0"}, {"values", {1, 0}}}).dump(), ServiceConfig{});
+  ASSERT_EQ(reply.status, 200) << reply.body;
+  Json j = Json::parse(reply.body);
+  ASSERT_EQ(j["points"].size(), 2u);
+  EXPECT_TRUE(j["points"][0]["g_lower"].is_number());
+  EXPECT_EQ(j["points"][1]["error"]["status"], 400);
+  EXPECT_EQ(j["points"][1]["error"]["pointer"], "/base/plant/numerator/0");
+  EXPECT_NE(j["points"][1]["error"]["detail"].get<std::string>().find("leading coefficient is zero"), std::string::npos);
+}
+
 // Grids: a linear one is exact and ordered; a log one says it is numeric.
 TEST(HandleSweep, Grids) {
   Json linear = Json::parse(HandleSweep(SweepBody(Json{{"path", "/controller/pid/ki"}, {"from", 20}, {"to", 30}, {"steps", 4}}).dump(),

@@ -72,6 +72,9 @@ TEST(HandleFamilyTest, BadInputIsAProblemWithItsPointer) {
   ExpectProblem(R"({"coefficients": [1, "q1"], "parameters": {"q1": [0, 1]}, "free": {"name": "q1"}})", 400,
                 "/free/name");
   ExpectProblem(R"({"coefficients": []})", 400, "/coefficients");
+  // The model's rule (core/family_problem.h) names the coefficient of s^2 by domain path; the
+  // handler maps it to the index as written.
+  ExpectProblem(R"({"coefficients": ["q1 - q1", 1, 1], "parameters": {"q1": [0, 1]}})", 400, "/coefficients/0");
   ExpectProblem(R"({"coefficients": [1, false]})", 400, "/coefficients/1");
   ExpectProblem(R"({"coefficients": [1, 1], "extra": 1})", 400, "/extra");
   ExpectProblem(R"({"coefficients": [1, 1)", 400, "");

@@ -307,6 +307,13 @@ TEST(HandleGLowerGood, ConfiguredDegreeLimit) {
   tight.analysis.limits.max_degree = 4;
   HttpReply reply = HandleGLower(testing::kPaperRequest, tight);
   EXPECT_EQ(reply.status, 422) << reply.body;
+  // The first of the largest parts (degree 2; the controller's numerator ties) is named in words
+  // and by pointer.
+  const Json problem = Json::parse(reply.body);
+  EXPECT_EQ(problem["pointer"], "/plant/denominator");
+  EXPECT_NE(problem["detail"].get<std::string>().find("the largest contribution: the plant's denominator, degree 2"),
+            std::string::npos)
+      << problem["detail"];
   ServiceConfig enough;
   enough.analysis.limits.max_degree = 5;
   EXPECT_EQ(HandleGLower(testing::kPaperRequest, enough).status, 200);

@@ -489,7 +489,7 @@ TEST(FamilyMarginTest, NominalUnstableUnboundedUnsupportedAndFree) {
   options.margin = true;
   Status free = AnalyzeError(Problem({"1", "g", "1"}, {}, kWholeLine), options);
   EXPECT_EQ(free.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(free.field(), "/margin");
+  EXPECT_EQ(free.field(), "margin");
 
   // Not asked: nothing.
   EXPECT_FALSE(AnalyzeOk(Problem({"1", "q", "1"}, {{"q", 1, 2}})).margin_requested);
@@ -995,30 +995,30 @@ TEST(PublishedFamiliesTest, PolynomialToolboxAffineExampleMarginIsOneFifth) {
 
 // --- invalid problems ---
 
-TEST(AnalyzeFamilyErrorTest, EachWithItsPointer) {
+TEST(AnalyzeFamilyErrorTest, EachWithItsDomainPath) {
   FamilyProblem empty;
-  EXPECT_EQ(AnalyzeError(empty).field(), "/coefficients");
+  EXPECT_EQ(AnalyzeError(empty).field(), "coefficients");
 
   std::vector<std::string> many(42, "1");
   Status degree = AnalyzeError(Problem(many));
   EXPECT_EQ(degree.code(), StatusCode::kLimitExceeded);
-  EXPECT_EQ(degree.field(), "/coefficients");
+  EXPECT_EQ(degree.field(), "coefficients");
 
   FamilyProblem reversed = Problem({"1", "q", "1"}, {{"q", 2, 1}});
-  EXPECT_EQ(AnalyzeError(reversed).field(), "/parameters/q");
+  EXPECT_EQ(AnalyzeError(reversed).field(), "parameters.q");
 
   FamilyProblem clash = Problem({"1", "q", "1"}, {{"q", 1, 2}}, kWholeLine);
   clash.free->name = "q";
-  EXPECT_EQ(AnalyzeError(clash).field(), "/free/name");
+  EXPECT_EQ(AnalyzeError(clash).field(), "free.name");
 
   FamilyProblem backwards_range = Problem({"1", "g", "1"}, {}, Range{3, 2});
-  EXPECT_EQ(AnalyzeError(backwards_range).field(), "/free/range");
+  EXPECT_EQ(AnalyzeError(backwards_range).field(), "free.range");
 
   FamilyProblem zero_lead = Problem({"q - q", "1"}, {{"q", 1, 2}});
-  EXPECT_EQ(AnalyzeError(zero_lead).field(), "/coefficients/0");
+  EXPECT_EQ(AnalyzeError(zero_lead).field(), "coefficients[s^1]");
 
   FamilyProblem undeclared_free = Problem({"1", "g", "1"});
-  EXPECT_EQ(AnalyzeError(undeclared_free).field(), "/coefficients/1");
+  EXPECT_EQ(AnalyzeError(undeclared_free).field(), "coefficients[s^1]");
 
   std::vector<Box> thirteen;
   std::string sum = "1";
@@ -1028,7 +1028,7 @@ TEST(AnalyzeFamilyErrorTest, EachWithItsPointer) {
   }
   Status parameters = AnalyzeError(Problem({"1", sum, "1"}, thirteen));
   EXPECT_EQ(parameters.code(), StatusCode::kLimitExceeded);
-  EXPECT_EQ(parameters.field(), "/parameters");
+  EXPECT_EQ(parameters.field(), "parameters");
 
   // Affine with 11 parameters: above the Edge theorem's limit of 10.
   std::vector<Box> eleven(thirteen.begin(), thirteen.begin() + 11);
@@ -1036,7 +1036,7 @@ TEST(AnalyzeFamilyErrorTest, EachWithItsPointer) {
   for (int j = 0; j < 11; ++j) again += " + q" + std::to_string(j);
   Status edges = AnalyzeError(Problem({"1", again, again}, eleven));
   EXPECT_EQ(edges.code(), StatusCode::kLimitExceeded);
-  EXPECT_EQ(edges.field(), "/parameters");
+  EXPECT_EQ(edges.field(), "parameters");
 
   FamilyOptions passed;  // a deadline already passed is not invalid input
   passed.deadline = Deadline::In(std::chrono::milliseconds(0));

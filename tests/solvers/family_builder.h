@@ -19,7 +19,7 @@ inline PolynomialFamily FamilyFrom(const std::vector<std::string>& descending, c
   PolynomialFamily f;
   std::vector<std::string> vars = {"s", "g0"};
   for (size_t j = 0; j < names.size(); ++j) {
-    f.parameters.push_back({names[j], "/parameters/" + names[j], boxes[j].first, boxes[j].second});
+    f.parameters.push_back({names[j], "parameters." + names[j], boxes[j].first, boxes[j].second});
     vars.push_back(names[j]);
   }
   for (auto it = descending.rbegin(); it != descending.rend(); ++it) {

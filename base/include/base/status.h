@@ -3,10 +3,11 @@
 // Conventions (docs/ARCHITECTURE.md §5, habit 4): answers such as "unstable", "no finite g_lower" or
 // "degree drop" are results, never a Status. A Status says the work could not be done:
 // invalid input, a limit exceeded, a capability not available, a deadline, an internal fault.
-// It lives at the bottom of the dependency chain (polynomial/) so that every module above can
-// return it without reaching past its room. `field` is the JSON pointer (RFC 6901) of the
-// offending request field when one is known, e.g. "/plant/denominator/0"; the domain types in
-// core/ use the same names as the wire so the pointer survives decoding.
+// It lives at the bottom of the dependency chain (base/) so that every module above can return
+// it without reaching past its room. `field` names the offending part of the request when one is
+// known: core/ and solvers/ write a domain path (core/domain_path.h, "plant.denominator[s^2]");
+// proto/ writes, and maps those paths to, the JSON pointer (RFC 6901) of the field as written,
+// "/plant/denominator/0" (proto/wire_pointer.h). A pointer starts with "/", a path never does.
 #pragma once
 
 #include <string>
@@ -36,8 +37,8 @@ class Status {
   const std::string& message() const { return message_; }
   const std::string& field() const { return field_; }
 
-  // Returns a copy whose field pointer is `prefix` + field(), for decoders that validate a
-  // sub-object and then place the error in the whole request.
+  // Returns a copy whose field is `prefix` + field(), for decoders that validate a sub-object
+  // and then place the error (a JSON pointer) in the whole request.
   Status WithFieldPrefix(const std::string& prefix) const {
     return Status(code_, message_, prefix + field_);
   }

@@ -24,7 +24,7 @@ inline constexpr int kFirstParameter = 2;
 
 struct UncertainParameter {
   std::string name;    // "q1", "q2", ... in the order of appearance
-  std::string origin;  // wire pointer of the interval that introduced it, e.g. "/plant/denominator/0"
+  std::string origin;  // domain path of what introduced it, e.g. "plant.denominator[s^2]" (core/domain_path.h)
   Rational lo, hi;     // lo < hi
 };
 

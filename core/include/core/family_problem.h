@@ -2,8 +2,8 @@
 // parameter, its coefficients — the domain of AnalyzeFamily (solvers/family_analysis.h), here so
 // that its meaning is checked in core/ like the DOb problem's (model.h).
 //
-// Conventions: coefficients ascending in s, in core/family.h's variable layout; field pointers in
-// Status use the wire's names and its descending coefficient index (as model.h does).
+// Conventions: coefficients ascending in s, in core/family.h's variable layout; a Status names its
+// field by domain path (core/domain_path.h: "coefficients[s^2]", "parameters.q1", "free.range").
 #pragma once
 
 #include <optional>
@@ -20,7 +20,7 @@ namespace dob {
 // from every other name).
 struct FamilyParameter {
   std::string name;
-  std::string origin;  // wire pointer: "/parameters/q1" or "/coefficients/2"
+  std::string origin;  // domain path: "parameters.q1" or "coefficients[s^0]"
   Rational lo, hi;     // lo <= hi; lo == hi is a constant
 };
 
@@ -39,8 +39,8 @@ struct FamilyProblem {
   std::vector<MultiPolynomial> coefficients;
 
   int degree() const { return static_cast<int>(coefficients.size()) - 1; }
-  // The wire pointer of coefficient k (ascending): "/coefficients/<degree − k>".
-  std::string CoefficientPointer(int k) const;
+  // The domain path of the coefficient of s^k: "coefficients[s^k]".
+  static std::string CoefficientPath(int k);
 };
 
 // Checks what makes a family meaningless or too large, with the offending field:

@@ -2,10 +2,10 @@
 // a DOb low-pass filter, and which loops must be robustly stable.
 //
 // Conventions: polynomials in s are held in ASCENDING powers here (the wire's descending order
-// is converted by proto/). Field pointers in Status use the wire's names ("/plant/denominator/0",
-// index counted in the wire's DESCENDING order) so that an error found here still names the
-// field a person wrote. Every coefficient of the plant is an exact value or a closed interval
-// [lo, hi]; each interval is one independent uncertain parameter.
+// is converted by proto/). A Status names its field by domain path (core/domain_path.h, e.g.
+// "plant.denominator[s^2]"); proto/ maps it to the JSON pointer of the field as written. Every
+// coefficient of the plant is an exact value or a closed interval [lo, hi]; each interval is one
+// independent uncertain parameter.
 #pragma once
 
 #include <string>
@@ -81,8 +81,9 @@ Status ValidateProblem(const DobProblem& problem, const ProblemLimits& limits);
 
 // The rule for a polynomial as written (its coefficient list, ascending), in one place: the list
 // is not empty, and its leading coefficient is not exactly zero (the degree is the one written; a
-// list of zeros is refused with `zero_message`). `field` is where it was written (the wire's
-// pointer; the leading coefficient is "<field>/0"). Cost O(coefficients).
+// list of zeros is refused with `zero_message`). `field` is the polynomial's domain path, e.g.
+// "plant.numerator"; an error about the leading coefficient names "<field>[s^<degree>]".
+// Cost O(coefficients).
 Status CheckWrittenDegree(const UncertainPolynomial& written, const std::string& field,
                           const std::string& zero_message = "the polynomial is zero");
 

@@ -34,14 +34,17 @@
 
 #include <string>
 
+#include "proto/wire_pointer.h"
 #include "solvers/family_analysis.h"
 
 namespace dob {
 
 // The stable set's exact forms refine each end to 1e-32 (seconds for a root of a high-degree
 // condition), under `deadline` (the request's, base/deadline.h): DeadlineExceeded (→ 504)
-// once it passes, no partial body. Cost: one refinement per end, linear in the result otherwise.
-StatusOr<std::string> EncodeFamilyResult(const FamilyResult& result, int indent = -1,
+// once it passes, no partial body. `written` (proto/wire_pointer.h, WrittenDegreesOf the request's
+// problem: the analysed family may have lost degree to substituted constants) turns each
+// parameter's origin into its pointer. Cost: one refinement per end, linear in the result otherwise.
+StatusOr<std::string> EncodeFamilyResult(const FamilyResult& result, const WrittenDegrees& written, int indent = -1,
                                          const Deadline& deadline = Deadline::Never());
 
 }  // namespace dob

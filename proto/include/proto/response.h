@@ -16,6 +16,7 @@
 
 #include "base/deadline.h"
 #include "base/status.h"
+#include "proto/wire_pointer.h"
 #include "solvers/analyze.h"
 #include "solvers/numeric/plots.h"
 
@@ -27,9 +28,11 @@ namespace dob {
 // The exact forms refine every endpoint to 1e-32, which for a root of a high-degree condition
 // takes long, so it runs under `deadline` (the request's, base/deadline.h), looked at
 // inside each refinement and between the parts: DeadlineExceeded (→ 504) once it passes, no
-// partial body. Cost: one refinement per distinct endpoint, linear in the result otherwise.
-StatusOr<std::string> EncodeAnalysis(const AnalysisResult& result, int indent = -1, const PlotData* plots = nullptr,
-                                     const Deadline& deadline = Deadline::Never());
+// partial body. `written` (proto/wire_pointer.h, WrittenDegreesOf the request's problem) turns each
+// parameter's origin into the pointer of the coefficient it came from. Cost: one refinement per
+// distinct endpoint, linear in the result otherwise.
+StatusOr<std::string> EncodeAnalysis(const AnalysisResult& result, const WrittenDegrees& written, int indent = -1,
+                                     const PlotData* plots = nullptr, const Deadline& deadline = Deadline::Never());
 
 // The type of a problem document, as its transport names it: the wire knows the document's shape,
 // the transport (server/problem.h) which type and which status number a refusal gets.

@@ -43,7 +43,7 @@
 // says why); with a free parameter `margin` is InvalidArgument.
 //
 // Answers are results (unstable, degree drop, "no counterexample found"); Status is
-// for what could not run: invalid problem (InvalidArgument with the wire's field pointer),
+// for what could not run: invalid problem (InvalidArgument naming the field by domain path),
 // limits (LimitExceeded), deadline (DeadlineExceeded), library faults (Internal). No
 // exceptions.
 #pragma once
@@ -154,11 +154,11 @@ struct FamilyResult {
   double elapsed_ms = 0;
 };
 
-// Validates `problem` (field pointers as on the wire: "/coefficients/0", "/parameters/q1",
-// "/free/name", "/free/range") and options, builds the family and decides it.
+// Validates `problem` (fields named by domain path, core/domain_path.h: "coefficients[s^2]",
+// "parameters.q1", "free.name", "free.range") and options, builds the family and decides it.
 // InvalidArgument: empty coefficients, a zero leading coefficient (as written, before
 // constants are substituted), s or an undeclared free parameter in a coefficient, bad or
-// duplicate names, lo > hi, min > max, `margin` with a free parameter ("/margin").
+// duplicate names, lo > hi, min > max, `margin` with a free parameter ("margin").
 // LimitExceeded: degree in s or in g above max_degree, more than max_parameters parameters,
 // an affine family with more than max_edge_parameters uncertain parameters.
 // DeadlineExceeded once options.deadline passes or is cancelled: it is handed to every stage

@@ -136,7 +136,7 @@ void AddCurvesAt(const LoopAnalysis& l, const PreparedMargin* prepared, double g
 
 Status PlotOptions::Validate() const {
   if (point_budget < 8 || point_budget > 2000) {
-    return InvalidArgument("the point budget must be between 8 and 2000", "/plots/points");
+    return InvalidArgument("the point budget must be between 8 and 2000", "plots.points");
   }
   return Status::Ok();
 }

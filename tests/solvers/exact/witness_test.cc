@@ -85,7 +85,7 @@ TEST(WitnessTest, AnalyzeReportsAtRequestedBandwidths) {
   EXPECT_TRUE(r->at_g0[0].outer.witness.has_value());
   EXPECT_EQ(r->at_g0[1].robustly_stable, true);
   options.at_g0 = {Rational(-1)};
-  EXPECT_EQ(Analyze(testing::PaperProblem(true), options).status().field(), "/at_g0/0");
+  EXPECT_EQ(Analyze(testing::PaperProblem(true), options).status().field(), "at_g0[0]");
 }
 
 TEST(WitnessTest, ConditionsAndNumericRoots) {

@@ -95,7 +95,7 @@ std::optional<double> ExactMargin(const std::vector<std::string>& scaled_descend
   FamilyProblem p;
   std::vector<std::string> names = {"s", "g"};
   for (int j = 0; j < parameters; ++j) {
-    p.parameters.push_back({"t" + std::to_string(j), "/parameters/t" + std::to_string(j), -1, 1});
+    p.parameters.push_back({"t" + std::to_string(j), "parameters.t" + std::to_string(j), -1, 1});
     names.push_back("t" + std::to_string(j));
   }
   p.free = FreeParameter{"g", Rational(0), std::nullopt};

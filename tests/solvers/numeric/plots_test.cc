@@ -127,7 +127,7 @@ TEST(PlotsTest, BudgetIsValidated) {
   o.point_budget = 4;
   EXPECT_EQ(o.Validate().code(), StatusCode::kInvalidArgument);
   o.point_budget = 3000;
-  EXPECT_EQ(o.Validate().field(), "/plots/points");
+  EXPECT_EQ(o.Validate().field(), "plots.points");
 }
 
 }  // namespace
