@@ -44,22 +44,22 @@ int NominalRelativeDegree(const NominalModel& nominal) {
   return nominal.denominator.degree() - nominal.numerator.degree();
 }
 
-Status CheckWrittenDegree(const UncertainPolynomial& u, const std::string& field, const std::string& zero_message) {
-  if (u.ascending.empty()) return InvalidArgument("the coefficient list is empty", field);
+Status CheckWrittenDegree(const UncertainPolynomial& u, std::string_view field, std::string_view zero_message) {
+  if (u.ascending.empty()) return InvalidArgument("the coefficient list is empty", std::string(field));
   const CoefficientRange& lead = u.ascending.back();
   if (lead.lo != 0 || lead.hi != 0) return Status::Ok();
   const bool all_zero = std::all_of(u.ascending.begin(), u.ascending.end(),
                                     [](const CoefficientRange& c) { return c.lo == 0 && c.hi == 0; });
-  if (all_zero) return InvalidArgument(zero_message, field);
+  if (all_zero) return InvalidArgument(std::string(zero_message), std::string(field));
   return InvalidArgument("the leading coefficient is zero; drop it or give the polynomial's true degree",
                          CoefficientPath(field, u.degree()));
 }
 
-StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, const std::string& field, const std::string& why_exact,
-                                     const std::string& zero_message) {
+StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial u, std::string_view field, std::string_view why_exact,
+                                     std::string_view zero_message) {
   for (int k = 0; k <= u.degree(); ++k) {
     if (!u.ascending[static_cast<std::size_t>(k)].is_exact()) {
-      return InvalidArgument("an interval is not allowed here: " + why_exact, CoefficientPath(field, k));
+      return InvalidArgument("an interval is not allowed here: " + std::string(why_exact), CoefficientPath(field, k));
     }
   }
   DOB_RETURN_IF_ERROR(CheckWrittenDegree(u, field, zero_message));

@@ -146,6 +146,16 @@ class ResponseWriter {
   json LoopJson(const LoopAnalysis& l);
 
  private:
+  // The pointer of a parameter's origin, mapped once: both loops list the plant's parameters.
+  // The reference lives until the next call.
+  const std::string& Pointer(const std::string& origin) {
+    for (const auto& [path, pointer] : pointers_) {
+      if (path == origin) return pointer;
+    }
+    pointers_.emplace_back(origin, WirePointer(origin, written_));
+    return pointers_.back().second;
+  }
+
   const detail::ExactFormsMemo::Entry* Entry(const AlgebraicNumber& x) {
     if (!status_.ok()) return nullptr;
     StatusOr<const detail::ExactFormsMemo::Entry*> e = memo_.Of(x, deadline_);
@@ -160,6 +170,7 @@ class ResponseWriter {
                                                                    Forms{0, json(nullptr)}};
   const Deadline& deadline_;
   const WrittenDegrees& written_;
+  std::vector<std::pair<std::string, std::string>> pointers_;  // origin → pointer
   Status status_;
   detail::ExactFormsMemo memo_;
 };
@@ -208,7 +219,7 @@ json ResponseWriter::LoopJson(const LoopAnalysis& l) {
   for (const auto& p : l.family.parameters) {
     json parameter = ObjectFor(3);
     Put(parameter, "name", p.name);
-    Put(parameter, "origin", WirePointer(p.origin, written_));
+    Put(parameter, "origin", Pointer(p.origin));
     json interval = json::array();
     interval.push_back(ToString(p.lo));
     interval.push_back(ToString(p.hi));

@@ -7,6 +7,10 @@ namespace {
 
 void AppendToken(std::string& out, std::string_view token) {
   out.push_back('/');
+  if (token.find_first_of("~/") == std::string_view::npos) {  // the usual case: names are identifiers
+    out.append(token);
+    return;
+  }
   for (char c : token) {
     if (c == '~') {
       out.append("~0");
@@ -16,6 +20,13 @@ void AppendToken(std::string& out, std::string_view token) {
       out.push_back(c);
     }
   }
+}
+
+void AppendIndex(std::string& out, long long index) {
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, index).ptr;
+  out.push_back('/');
+  out.append(digits, end);
 }
 
 // A whole non-negative number, or −1 for anything else.
@@ -63,9 +74,10 @@ std::string WirePointer(std::string_view path, const WrittenDegrees& written) {
       if (inside.substr(0, 2) == "s^") {
         const int* degree = written.Of(path.substr(0, pos));
         const long long power = ParseIndex(inside.substr(2));
-        if (degree != nullptr && power >= 0 && power <= *degree) out.append("/").append(std::to_string(*degree - power));
+        if (degree != nullptr && power >= 0 && power <= *degree) AppendIndex(out, *degree - power);
       } else {
-        out.append("/").append(inside);
+        out.push_back('/');
+        out.append(inside);
       }
       pos = close + 1;
     }

@@ -97,13 +97,15 @@ Status AttachCrossingFrequencies(const PolynomialFamily& f, Boundary& b, const D
 // The hint for an unstable nominal plant, lifted into the summary too.
 constexpr const char* kRequireOuterHint = "use \"require\": [\"outer\"]: the outer controller must stabilise";
 
-StatusOr<LoopAnalysis> AnalyzeLoop(const LoopFamily& loop_family, const DobLoops& loops, const DobProblem& problem,
+// `loop_family` is taken (its family becomes the analysis' own); `loops` lends the nominal
+// model's facts only.
+StatusOr<LoopAnalysis> AnalyzeLoop(LoopFamily&& loop_family, const DobLoops& loops, const DobProblem& problem,
                                    Method method, const StableSetMethodOptions& options) {
   const Deadline& deadline = options.deadline;
   LoopAnalysis a;
   a.loop = loop_family.loop;
-  a.family = loop_family.reduced;
-  a.common_factor = loop_family.common_factor;
+  a.family = std::move(loop_family.reduced);
+  a.common_factor = std::move(loop_family.common_factor);
   a.common_factor_hurwitz = loop_family.common_factor_hurwitz;
   a.structure = ClassifyStructure(a.family);
   DOB_RETURN_IF_ERROR(deadline.Check("the classification of the families"));
@@ -381,17 +383,18 @@ StatusOr<AnalysisResult> Analyze(const DobProblem& problem, const AnalysisOption
   for (auto& w : ReadingWarnings(problem)) r.warnings.push_back(std::move(w));
   r.as_read = AsRead(problem);
   const StableSetMethodOptions method_options{options.limits, options.numeric, deadline};
-  DOB_ASSIGN_OR_RETURN(r.inner, AnalyzeLoop(loops.inner, loops, problem, options.method, method_options));
-  DOB_ASSIGN_OR_RETURN(r.outer, AnalyzeLoop(loops.outer, loops, problem, options.method, method_options));
-  bool first = true;
-  for (Loop l : problem.require) {
-    r.set = first ? r.loop(l).found.set : Intersect(r.set, r.loop(l).found.set);
-    first = false;
-  }
+  DOB_ASSIGN_OR_RETURN(r.inner, AnalyzeLoop(std::move(loops.inner), loops, problem, options.method, method_options));
+  DOB_ASSIGN_OR_RETURN(r.outer, AnalyzeLoop(std::move(loops.outer), loops, problem, options.method, method_options));
+  // The intersection over the required loops (ValidateProblem: at least one), starting from the
+  // first two without a copy of the first.
+  const std::vector<Loop>& required = problem.require;
+  r.set = required.size() == 1 ? r.loop(required[0]).found.set
+                               : Intersect(r.loop(required[0]).found.set, r.loop(required[1]).found.set);
+  for (std::size_t i = 2; i < required.size(); ++i) r.set = Intersect(r.set, r.loop(required[i]).found.set);
   if (const Boundary* bound = r.set.LowerBound()) r.g_lower = *bound;
   if (options.method == Method::kNumeric) {
     AnalysisResult::NumericSet numeric;
-    first = true;
+    bool first = true;
     for (Loop l : problem.require) {
       const LoopAnalysis& la = r.loop(l);
       const std::vector<NumericInterval> set =

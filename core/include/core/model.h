@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polynomial/polynomial.h"
@@ -84,13 +85,13 @@ Status ValidateProblem(const DobProblem& problem, const ProblemLimits& limits);
 // list of zeros is refused with `zero_message`). `field` is the polynomial's domain path, e.g.
 // "plant.numerator"; an error about the leading coefficient names "<field>[s^<degree>]".
 // Cost O(coefficients).
-Status CheckWrittenDegree(const UncertainPolynomial& written, const std::string& field,
-                          const std::string& zero_message = "the polynomial is zero");
+Status CheckWrittenDegree(const UncertainPolynomial& written, std::string_view field,
+                          std::string_view zero_message = "the polynomial is zero");
 
 // An exact polynomial from its written coefficients: each must be exact (`why_exact` says why the
 // model needs it, e.g. the nominal model is exact), then CheckWrittenDegree. Cost O(coefficients).
-StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial written, const std::string& field, const std::string& why_exact,
-                                     const std::string& zero_message = "the polynomial is zero");
+StatusOr<Polynomial> ExactPolynomial(UncertainPolynomial written, std::string_view field, std::string_view why_exact,
+                                     std::string_view zero_message = "the polynomial is zero");
 
 // Relative degree of the nominal model, deg Dn − deg Nn.
 int NominalRelativeDegree(const NominalModel& nominal);
