@@ -5,23 +5,6 @@
 namespace dob {
 namespace {
 
-void AppendToken(std::string& out, std::string_view token) {
-  out.push_back('/');
-  if (token.find_first_of("~/") == std::string_view::npos) {  // the usual case: names are identifiers
-    out.append(token);
-    return;
-  }
-  for (char c : token) {
-    if (c == '~') {
-      out.append("~0");
-    } else if (c == '/') {
-      out.append("~1");
-    } else {
-      out.push_back(c);
-    }
-  }
-}
-
 void AppendIndex(std::string& out, long long index) {
   char digits[24];
   const auto end = std::to_chars(digits, digits + sizeof digits, index).ptr;
@@ -61,27 +44,30 @@ std::string WirePointer(std::string_view path, const WrittenDegrees& written) {
   if (path.empty() || path.front() == '/') return std::string(path);
   std::string out;
   out.reserve(path.size() + 4);
-  std::size_t pos = 0;
-  while (pos < path.size()) {
-    const std::size_t end = path.find_first_of(".[", pos);
-    const std::size_t name_end = end == std::string_view::npos ? path.size() : end;
-    AppendToken(out, path.substr(pos, name_end - pos));
-    pos = name_end;
-    if (pos < path.size() && path[pos] == '[') {
-      const std::size_t close = path.find(']', pos);
-      if (close == std::string_view::npos) break;  // not a path core/ writes: keep what was mapped
-      const std::string_view inside = path.substr(pos + 1, close - pos - 1);
-      if (inside.substr(0, 2) == "s^") {
-        const int* degree = written.Of(path.substr(0, pos));
-        const long long power = ParseIndex(inside.substr(2));
-        if (degree != nullptr && power >= 0 && power <= *degree) AppendIndex(out, *degree - power);
-      } else {
-        out.push_back('/');
-        out.append(inside);
+  out.push_back('/');
+  // One pass: an encoder maps an origin per parameter of every answer.
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    switch (const char c = path[i]) {
+      case '.': out.push_back('/'); break;
+      case '~': out.append("~0"); break;  // RFC 6901 §3
+      case '/': out.append("~1"); break;
+      case '[': {
+        const std::size_t close = path.find(']', i);
+        if (close == std::string_view::npos) return out;  // not a path core/ writes: keep what was mapped
+        const std::string_view inside = path.substr(i + 1, close - i - 1);
+        if (inside.substr(0, 2) == "s^") {
+          const int* degree = written.Of(path.substr(0, i));
+          const long long power = ParseIndex(inside.substr(2));
+          if (degree != nullptr && power >= 0 && power <= *degree) AppendIndex(out, *degree - power);
+        } else {
+          out.push_back('/');
+          out.append(inside);
+        }
+        i = close;
+        break;
       }
-      pos = close + 1;
+      default: out.push_back(c);
     }
-    if (pos < path.size() && path[pos] == '.') ++pos;
   }
   return out;
 }
