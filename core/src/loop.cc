@@ -66,18 +66,9 @@ LoopFamily Finish(Loop loop, const Polynomial& known, bool known_hurwitz, MultiP
 
 DobLoops BuildLoopFamilies(const DobProblem& problem) {
   DobLoops out;
-  // C in lowest terms with a monic denominator: a PID with ki = 0 has Cd = 1, not s.
-  Polynomial common = Gcd(problem.controller.numerator, problem.controller.denominator);
-  if (common.degree() >= 1) {
-    out.controller.numerator = DivideWithRemainder(problem.controller.numerator, common).quotient;
-    out.controller.denominator = DivideWithRemainder(problem.controller.denominator, common).quotient;
-  } else {  // coprime (the usual case): nothing to divide
-    out.controller.numerator = problem.controller.numerator;
-    out.controller.denominator = problem.controller.denominator;
-  }
-  Rational lead = out.controller.denominator.leading();
-  out.controller.numerator *= Rational(1 / lead);
-  out.controller.denominator *= Rational(1 / lead);
+  ControllerInLowestTerms reduced = InLowestTerms(problem.controller);
+  out.controller = std::move(reduced.controller);
+  const Polynomial& common = reduced.common;
   if (common.degree() > 0) {
     out.warnings.push_back("controller reduced to lowest terms: the common factor " + common.ToString("s") +
                            " of its numerator and denominator was cancelled");

@@ -30,6 +30,21 @@ std::vector<Rational> DobFilter::NormalisedDenominator() const {
   return a;
 }
 
+ControllerInLowestTerms InLowestTerms(const Controller& c) {
+  ControllerInLowestTerms out;
+  out.common = Gcd(c.numerator, c.denominator);
+  if (out.common.degree() >= 1) {
+    out.controller.numerator = DivideWithRemainder(c.numerator, out.common).quotient;
+    out.controller.denominator = DivideWithRemainder(c.denominator, out.common).quotient;
+  } else {  // coprime (the usual case): nothing to divide
+    out.controller = c;
+  }
+  const Rational lead = out.controller.denominator.leading();
+  out.controller.numerator *= Rational(1 / lead);
+  out.controller.denominator *= Rational(1 / lead);
+  return out;
+}
+
 const char* LoopName(Loop loop) { return loop == Loop::kInner ? "inner" : "outer"; }
 
 Status ProblemLimits::Validate() const {

@@ -89,6 +89,41 @@ BivariatePolynomial BivariatePolynomial::DerivativeInY() const {
   return BivariatePolynomial(std::move(d));
 }
 
+BivariatePolynomial BivariatePolynomial::InY(const Polynomial& p) {
+  std::vector<Polynomial> c;
+  c.reserve(p.coefficients().size());
+  for (const Rational& a : p.coefficients()) c.push_back(Polynomial::Constant(a));
+  return BivariatePolynomial(std::move(c));
+}
+
+BivariatePolynomial BivariatePolynomial::InX(const Polynomial& p) { return BivariatePolynomial({p}); }
+
+BivariatePolynomial operator+(const BivariatePolynomial& a, const BivariatePolynomial& b) {
+  std::vector<Polynomial> c = a.coefficients_;
+  if (c.size() < b.coefficients_.size()) c.resize(b.coefficients_.size());
+  for (std::size_t k = 0; k < b.coefficients_.size(); ++k) c[k] += b.coefficients_[k];
+  return BivariatePolynomial(std::move(c));
+}
+
+BivariatePolynomial operator-(const BivariatePolynomial& a, const BivariatePolynomial& b) {
+  std::vector<Polynomial> c = a.coefficients_;
+  if (c.size() < b.coefficients_.size()) c.resize(b.coefficients_.size());
+  for (std::size_t k = 0; k < b.coefficients_.size(); ++k) c[k] -= b.coefficients_[k];
+  return BivariatePolynomial(std::move(c));
+}
+
+BivariatePolynomial operator*(const BivariatePolynomial& a, const BivariatePolynomial& b) {
+  if (a.is_zero() || b.is_zero()) return {};
+  std::vector<Polynomial> c(a.coefficients_.size() + b.coefficients_.size() - 1);
+  for (std::size_t i = 0; i < a.coefficients_.size(); ++i) {
+    if (a.coefficients_[i].is_zero()) continue;
+    for (std::size_t j = 0; j < b.coefficients_.size(); ++j) {
+      if (!b.coefficients_[j].is_zero()) c[i + j] += a.coefficients_[i] * b.coefficients_[j];
+    }
+  }
+  return BivariatePolynomial(std::move(c));
+}
+
 StatusOr<BivariatePolynomial> BivariatePolynomial::InterpolateInY(const std::vector<Polynomial>& values,
                                                                       const Deadline& deadline) {
   constexpr const char* kStage = "the interpolation of an edge's Hurwitz determinant";

@@ -67,16 +67,40 @@ json ObjectFor(std::size_t keys) {
   return out;
 }
 
+const char* ConditionKindName(BoundaryCondition::Kind kind) {
+  using Kind = BoundaryCondition::Kind;
+  switch (kind) {
+    case Kind::kConstantTerm: return "constant_coefficient";
+    case Kind::kLeadingCoefficient: return "leading_coefficient";
+    case Kind::kHurwitzDeterminant: return "hurwitz_determinant";
+    case Kind::kGainAtZero: return "gain_at_zero";
+    case Kind::kGainAtInfinity: return "gain_at_infinity";
+    case Kind::kGainPeak: return "gain_peak";
+    case Kind::kGainEverywhere: return "gain_everywhere";
+  }
+  return "hurwitz_determinant";
+}
+
+const char* ConditionSourceName(BoundaryCondition::Source source) {
+  using Source = BoundaryCondition::Source;
+  switch (source) {
+    case Source::kKharitonov: return "kharitonov";
+    case Source::kVertex: return "vertex";
+    case Source::kEdge: return "edge";
+    case Source::kGainBound: return "gain_bound";
+  }
+  return "kharitonov";
+}
+
 json ConditionJson(const BoundaryCondition& c) {
   using Source = BoundaryCondition::Source;
-  const char* kind = c.kind == BoundaryCondition::Kind::kConstantTerm         ? "constant_coefficient"
-                     : c.kind == BoundaryCondition::Kind::kLeadingCoefficient ? "leading_coefficient"
-                                                                              : "hurwitz_determinant";
+  const char* kind = ConditionKindName(c.kind);
   json out = ObjectFor(11);
   Put(out, "loop", c.loop ? json(LoopName(*c.loop)) : json(nullptr));  // Analyze sets it on every condition
-  Put(out, "source", c.source == Source::kKharitonov ? "kharitonov" : c.source == Source::kVertex ? "vertex" : "edge");
+  Put(out, "source", ConditionSourceName(c.source));
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
-  if (c.source != Source::kKharitonov) {
+  if (c.source == Source::kGainBound) Put(out, "constraint", c.constraint);
+  if (c.source == Source::kVertex || c.source == Source::kEdge) {
     json fixed = json::object();
     for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);
     Put(out, "parameters", std::move(fixed));  // the parameters held at a bound (exact)

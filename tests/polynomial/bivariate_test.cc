@@ -25,7 +25,7 @@ const Polynomial kG = Polynomial::X();
 
 // a κ² + b κ + c: Res(p, ∂p/∂κ) = −a(b² − 4ac) (the 3×3 Sylvester determinant by hand), and the
 // first subresultant is ∂p/∂κ = 2aκ + b itself, so its root −b/(2a) is the double root.
-TEST(EliminateKappaTest, QuadraticClosedForms) {
+TEST(EliminateYTest, QuadraticClosedForms) {
   const Polynomial a = kG + Polynomial::Constant(1), b = kG * kG - Polynomial::Constant(3),
                    c = kG * Rational(2) - Polynomial::Constant(Rational(1, 2));
   StatusOr<EliminationOfY> e = EliminateY(BivariatePolynomial({c, b, a}));
@@ -38,7 +38,7 @@ TEST(EliminateKappaTest, QuadraticClosedForms) {
 
 // κ³ + pκ + q: the discriminant is −4p³ − 27q² (and the leading coefficient is 1), and the
 // remainder of p by ∂p/∂κ = 3κ² + p is (2p/3)κ + q: the double root is −3q/(2p).
-TEST(EliminateKappaTest, DepressedCubicClosedForms) {
+TEST(EliminateYTest, DepressedCubicClosedForms) {
   const Polynomial p = kG - Polynomial::Constant(2), q = kG * kG + Polynomial::Constant(1);
   StatusOr<EliminationOfY> e = EliminateY(BivariatePolynomial({q, p, Polynomial(), Polynomial::Constant(1)}));
   ASSERT_TRUE(e.ok()) << e.status().message();
@@ -49,7 +49,7 @@ TEST(EliminateKappaTest, DepressedCubicClosedForms) {
 
 // A square (κ − g)²: the resultant vanishes identically (a repeated factor for every g); the
 // square-free part is κ − g up to a factor.
-TEST(EliminateKappaTest, RepeatedFactor) {
+TEST(EliminateYTest, RepeatedFactor) {
   const BivariatePolynomial square({kG * kG, kG * Rational(-2), Polynomial::Constant(1)});
   StatusOr<EliminationOfY> e = EliminateY(square);
   ASSERT_TRUE(e.ok());
@@ -91,7 +91,7 @@ BivariatePolynomial Dense() {
   return BivariatePolynomial(std::move(c));
 }
 
-TEST(EliminateKappaTest, StopsAtTheDeadline) {
+TEST(EliminateYTest, StopsAtTheDeadline) {
   const BivariatePolynomial p = Dense();
   auto start = std::chrono::steady_clock::now();
   StatusOr<EliminationOfY> e = EliminateY(p, Deadline::In(std::chrono::milliseconds(50)));
@@ -120,6 +120,20 @@ TEST(BivariateTest, PassedDeadline) {
   EXPECT_EQ(SquareFreePartInY(p, passed).status().code(), StatusCode::kDeadlineExceeded);
   EXPECT_EQ(ContentAndPrimitivePartInY(p, passed).status().code(), StatusCode::kDeadlineExceeded);
   EXPECT_EQ(BivariatePolynomial::InterpolateInY({kG, kG, kG}, passed).status().code(), StatusCode::kDeadlineExceeded);
+}
+
+// (x + y)(x − y) = x² − y², and the sum and difference, coefficient by coefficient (by hand).
+TEST(BivariateRingTest, ProductSumDifference) {
+  const BivariatePolynomial x = BivariatePolynomial::InX(Polynomial::X());
+  const BivariatePolynomial y = BivariatePolynomial::InY(Polynomial::X());
+  const BivariatePolynomial product = (x + y) * (x - y);
+  ASSERT_EQ(product.degree_in_y(), 2);
+  EXPECT_EQ(product.coefficients()[0], Polynomial({0, 0, 1}));  // x²
+  EXPECT_TRUE(product.coefficients()[1].is_zero());
+  EXPECT_EQ(product.coefficients()[2], Polynomial::Constant(-1));  // −y²
+  EXPECT_TRUE((x - x).is_zero());                                   // trailing zeros trimmed
+  EXPECT_TRUE((x * BivariatePolynomial()).is_zero());
+  EXPECT_EQ(product.AtX(3).Evaluate(2), Rational(9 - 4));
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 # orchestration at the top.
 dob_add_test(solvers_test
   SOURCES exact/stable_set_test.cc exact/kharitonov_test.cc exact/kharitonov_stable_set_test.cc exact/edge_stable_set_test.cc
-          exact/witness_test.cc stable_set_method_test.cc analyze_test.cc
+          exact/gain_bound_set_test.cc
+          exact/witness_test.cc stable_set_method_test.cc analyze_test.cc window_test.cc
   LIBS dob::solvers)
 dob_add_test(solvers_family_test SOURCES detail/linear_substitution_test.cc family_analysis_test.cc LIBS dob::solvers
              PRIVATE_OF solvers)

@@ -52,6 +52,14 @@ struct DobFilter {
   std::vector<Rational> NormalisedDenominator() const;
 };
 
+// C in lowest terms with a monic denominator: a PID with ki = 0 has Cd = 1, not s. `common` is
+// the factor cancelled (a constant when numerator and denominator were coprime). Cost: one gcd.
+struct ControllerInLowestTerms {
+  Controller controller;
+  Polynomial common;
+};
+ControllerInLowestTerms InLowestTerms(const Controller& controller);
+
 enum class Loop { kInner, kOuter };
 const char* LoopName(Loop loop);  // "inner" / "outer"
 

@@ -39,6 +39,14 @@ class BivariatePolynomial {
   Polynomial AtY(const Rational& y) const;  // a polynomial in x
   Polynomial AtX(const Rational& x) const;  // a polynomial in y
   BivariatePolynomial DerivativeInY() const;
+
+  // p(y) with constant coefficients, and p(x) of degree 0 in y.
+  static BivariatePolynomial InY(const Polynomial& p);
+  static BivariatePolynomial InX(const Polynomial& p);
+  // Exact ring operations. Cost O(deg_y a · deg_y b) products of polynomials in x.
+  friend BivariatePolynomial operator+(const BivariatePolynomial& a, const BivariatePolynomial& b);
+  friend BivariatePolynomial operator-(const BivariatePolynomial& a, const BivariatePolynomial& b);
+  friend BivariatePolynomial operator*(const BivariatePolynomial& a, const BivariatePolynomial& b);
   friend bool operator==(const BivariatePolynomial& a, const BivariatePolynomial& b) {
     return a.coefficients_ == b.coefficients_;
   }

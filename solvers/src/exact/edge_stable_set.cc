@@ -5,6 +5,7 @@
 #include "polynomial/bivariate.h"
 #include "polynomial/hurwitz.h"
 #include "polynomial/real_roots.h"
+#include "detail/double_root.h"
 #include "detail/g0_sweep.h"
 
 namespace dob {
@@ -187,30 +188,12 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
   add(kEnd1, lead_b, 1.0, false);
   add(kEnd0, primitive.AtY(0), 0.0, false);
   add(kEnd1, primitive.AtY(1), 1.0, false);
-  Polynomial s0, s1, lead;
-  if (primitive.degree_in_y() >= 2) {
-    // Eliminate on D' itself; only a repeated factor (then the resultant vanishes identically)
-    // needs the square-free part first.
-    DOB_ASSIGN_OR_RETURN(EliminationOfY elimination, EliminateY(primitive, deadline));
-    BivariatePolynomial square_free = primitive;
-    if (elimination.resultant.is_zero()) {
-      DOB_ASSIGN_OR_RETURN(square_free, SquareFreePartInY(primitive, deadline));
-      if (square_free.degree_in_y() >= 2) {
-        DOB_ASSIGN_OR_RETURN(elimination, EliminateY(square_free, deadline));
-      }
-    }
-    lead = square_free.leading();
-    if (square_free.degree_in_y() >= 2) {
-      // Res(f, f') = ±lead·disc(f): divide the leading coefficient out so that its roots are
-      // not mistaken for meeting roots.
-      DOB_RETURN_IF_ERROR(deadline.Check("the discriminant of an edge's Hurwitz determinant"));
-      Polynomial discriminant = DivideWithRemainder(elimination.resultant, lead).quotient;
-      s0 = std::move(elimination.s0);
-      s1 = std::move(elimination.s1);
-      add(kDiscriminant, discriminant, std::nullopt, false);
-    }
-    add(kLead, lead, std::nullopt, false);
-  }
+  DOB_ASSIGN_OR_RETURN(const Meetings meetings,
+                       MeetingsInY(primitive, "the discriminant of an edge's Hurwitz determinant", deadline));
+  if (meetings.has_discriminant) add(kDiscriminant, meetings.discriminant, std::nullopt, false);
+  if (meetings.has_lead) add(kLead, meetings.lead, std::nullopt, false);
+  const Polynomial& s0 = meetings.s0;
+  const Polynomial& s1 = meetings.s1;
 
   const auto gap_inside = [&](const Rational& g) -> StatusOr<bool> {
     if (!same_lead_sign(g)) return false;
@@ -239,22 +222,7 @@ StatusOr<SweepResult> EdgeInteriorSet(const std::vector<Polynomial>& a, const st
         case kLead: lead_zero = true; break;
       }
     }
-    if (!meeting) return PointVerdict::kLikeNeighbours;
-    if (lead_zero) {
-      exact = false;  // several multiple roots, or one escaping: decided conservatively
-      return PointVerdict::kOutside;
-    }
-    DOB_ASSIGN_OR_RETURN(const int at_s1, SignAt(s1, g, deadline));
-    if (at_s1 == 0) {
-      exact = false;
-      return PointVerdict::kOutside;
-    }
-    // κ* = −s0/s1: inside [0, 1] iff −s0·s1 ≥ 0 and (s0 + s1)·s1 ≥ 0 — signs of products, so
-    // no product of the (large) polynomials is formed.
-    DOB_ASSIGN_OR_RETURN(const int at_s0, SignAt(s0, g, deadline));
-    DOB_ASSIGN_OR_RETURN(const int at_sum, SignAt(s0 + s1, g, deadline));
-    const bool inside = -at_s0 * at_s1 >= 0 && at_sum * at_s1 >= 0;
-    return inside ? PointVerdict::kOutside : PointVerdict::kLikeNeighbours;
+    return MeetingVerdict(meetings, meeting, lead_zero, g, /*up_to_one=*/true, exact, deadline);
   };
   DOB_ASSIGN_OR_RETURN(SweepResult r,
                        SweepG0(conditions, gap_inside, point_verdict, deadline, &cache, interior_evidence));

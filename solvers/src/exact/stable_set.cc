@@ -17,6 +17,7 @@ std::string BoundaryCondition::Describe() const {
   switch (source) {
     case Source::kKharitonov: where += std::string("Kharitonov polynomial ") + KharitonovLabelName(polynomial) + ": "; break;
     case Source::kVertex: where += "vertex (" + corner() + "): "; break;
+    case Source::kGainBound: where += constraint + ": "; break;
     case Source::kEdge:
       where += "edge with " + varying + " varying (" + corner() + ")";
       if (whole_edge) {
@@ -44,6 +45,18 @@ std::string BoundaryCondition::Describe() const {
       }
       return text + ")";
     }
+    case Kind::kGainAtZero: return where + "the gain reaches 1 at ω = 0";
+    case Kind::kGainAtInfinity: return where + "the gain reaches 1 as ω → ∞";
+    case Kind::kGainPeak: {
+      std::string text = where + "the gain's peak reaches 1";
+      if (omega) {
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, " at ω ≈ %.6g rad/s", *omega);
+        text += buffer;
+      }
+      return text;
+    }
+    case Kind::kGainEverywhere: return where + "the gain is 1 at every frequency";
   }
   return where;
 }
@@ -108,6 +121,7 @@ StableSetInG0 Intersect(const StableSetInG0& a, const StableSetInG0& b) {
 
 std::optional<std::vector<Rational>> BoundaryMember(const PolynomialFamily& family, const BoundaryCondition& c,
                                                     const Rational& g0) {
+  if (c.source == BoundaryCondition::Source::kGainBound) return std::nullopt;  // a bound on a gain, not a member
   if (c.source == BoundaryCondition::Source::kKharitonov) {
     const CoefficientBounds b = IntervalHullAt(AffineForm(family), family.parameters, g0);
     return KharitonovPolynomial(b.lo, b.hi, c.polynomial);

@@ -21,11 +21,18 @@ struct BoundaryCondition {
     kConstantTerm,         // a_0 = 0: a root crosses at s = 0
     kLeadingCoefficient,   // a_n = 0: degree drop, a root escapes through infinity
     kHurwitzDeterminant,   // Δ_{n−1} = 0: a root pair crosses at s = ±jω, ω > 0
+    // Source kGainBound, sup_ω |F(jω)| < 1 (solvers/exact/gain_bound_set.h): where the gain
+    // reaches 1 —
+    kGainAtZero,           // at ω = 0
+    kGainAtInfinity,       // as ω → ∞
+    kGainPeak,             // at a peak ω > 0 (`omega`, numeric)
+    kGainEverywhere,       // at every ω (|F(jω)| ≡ 1 at this g0)
   };
   enum class Source {
     kKharitonov,  // one of the four Kharitonov polynomials (eq. 3.15)
     kVertex,      // a vertex of the parameter box
     kEdge,        // the inside of an edge of the box (Edge theorem)
+    kGainBound,   // a bound sup_ω |F(jω)| < 1 on a loop's transfer function (`constraint` names it)
   };
   // The DOb loop whose family this is: set by Analyze (solvers/analyze.h), which analyses two
   // families and intersects their sets; absent for a family analysed on its own.
@@ -43,7 +50,9 @@ struct BoundaryCondition {
   bool whole_edge = false;  // Δ_{n−1} vanishes along the whole edge at this g0
   // Vertex/edge Hurwitz-determinant conditions at g_lower: the frequency ω > 0 of the member's
   // root pair on the imaginary axis there (numeric, from the member's roots; for information).
+  // kGainPeak: the frequency where the gain touches 1 (numeric, for information).
   std::optional<double> omega;
+  std::string constraint;  // source kGainBound: the bound, e.g. "‖W·T‖∞ < 1"
   std::string Describe() const;  // e.g. "outer loop, Kharitonov polynomial -+: Hurwitz determinant Δ3 = 0"
 };
 
@@ -75,7 +84,8 @@ StableSetInG0 Intersect(const StableSetInG0& a, const StableSetInG0& b);
 
 // The member of `family` a boundary condition names, at `g0` (ascending in s): the Kharitonov
 // polynomial of the interval hull, the vertex, or the edge point at κ. nullopt when the
-// condition does not name one member (an edge whose κ is unknown, a whole edge). Cost O(terms).
+// condition does not name one member (an edge whose κ is unknown, a whole edge, a gain bound).
+// Cost O(terms).
 std::optional<std::vector<Rational>> BoundaryMember(const PolynomialFamily& family, const BoundaryCondition& condition,
                                                     const Rational& g0);
 

@@ -1,0 +1,135 @@
+#include "solvers/window.h"
+
+#include <chrono>
+#include <cstdio>
+#include <utility>
+
+#include "core/loop_transfer.h"
+#include "solvers/exact/gain_bound_set.h"
+
+namespace dob {
+namespace {
+
+constexpr std::size_t kMaxConstraints = 16;
+
+std::string Number(const AlgebraicNumber& x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x.ToDouble());
+  return buffer;
+}
+
+// A set in words: "g0 > a", "g0 < b", "a < g0 < b", "every g0", "no g0", or a union of those.
+std::string SetInWords(const StableSetInG0& set) {
+  if (set.empty()) return "no g0";
+  std::string out;
+  for (const G0Interval& iv : set.intervals) {
+    const bool from_zero = sgn(iv.from.value.lower()) == 0 && iv.from.value.is_rational();
+    std::string piece = from_zero && !iv.to   ? "every g0"
+                        : from_zero           ? "g0 < " + Number(iv.to->value)
+                        : !iv.to              ? "g0 > " + Number(iv.from.value)
+                                              : Number(iv.from.value) + " < g0 < " + Number(iv.to->value);
+    out += (out.empty() ? "" : " or ") + piece;
+  }
+  return out;
+}
+
+bool Everything(const StableSetInG0& set) {
+  return set.intervals.size() == 1 && !set.intervals[0].to && set.intervals[0].from.value.is_rational() &&
+         sgn(set.intervals[0].from.value.lower()) == 0;
+}
+
+// The nominal model as the plant: the loop Δ = 0 closes, for internal stability.
+DobProblem AtNominal(const DobProblem& problem) {
+  DobProblem nominal = problem;
+  const auto exact = [](const Polynomial& p) {
+    UncertainPolynomial u;
+    for (const Rational& c : p.coefficients()) u.ascending.push_back({c, c});
+    return u;
+  };
+  nominal.plant.numerator = exact(problem.nominal.numerator);
+  nominal.plant.denominator = exact(problem.nominal.denominator);
+  nominal.require = {Loop::kInner, Loop::kOuter};
+  return nominal;
+}
+
+TransferInG0 ConstraintTransfer(const ConstraintKind& kind, const LoopTransfers& t) {
+  if (const auto* u = std::get_if<UnmodelledDynamics>(&kind)) {
+    return Weighted(u->weight.numerator, u->weight.denominator, t.complementary_sensitivity);
+  }
+  if (const auto* p = std::get_if<NominalPerformance>(&kind)) {
+    return Weighted(p->weight.numerator, p->weight.denominator, t.sensitivity);
+  }
+  return Scaled(t.sensitivity, 1 / std::get<SensitivityPeak>(kind).limit);
+}
+
+}  // namespace
+
+std::string WindowResult::Summary() const {
+  const std::string own = "; each constraint holds for its own uncertainty (the box at Δ = 0, Δ at the nominal plant), "
+                          "not jointly";
+  if (recommended) {
+    const G0Interval& r = *recommended;
+    const std::string subset = exact ? "" : " (a subset of the window: a part was decided conservatively)";
+    const std::string range = r.to ? "use g0 in (" + Number(r.from.value) + ", " + Number(r.to->value) + ") rad/s"
+                                   : "use g0 > " + Number(r.from.value) + " rad/s (no constraint bounds g0 from above)";
+    return range + subset + own;
+  }
+  std::string parts;
+  const auto add = [&](const std::string& what, const StableSetInG0& set) {
+    if (Everything(set)) return;
+    parts += (parts.empty() ? "" : "; ") + what + " " + (set.empty() ? "holds for no g0" : "needs " + SetInWords(set));
+  };
+  if (!box.decided) {
+    parts = "robust stability against the box is not decided (" + box.undecided_reason + ")";
+  } else {
+    add("robust stability against the box", box.set);
+  }
+  for (const ConstraintSet& c : constraints) add(c.name + " (" + LoopName(c.loop) + " loop)", c.set);
+  return "no g0 meets every constraint: " + parts;
+}
+
+StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.method == Method::kNumeric) {
+    return Unsupported("the window is exact: use \"method\": \"auto\", \"kharitonov\" or \"edge\"", "method");
+  }
+  if (problem.constraints.size() > kMaxConstraints) {
+    return LimitExceeded("at most " + std::to_string(kMaxConstraints) + " constraints");
+  }
+  for (const WindowConstraint& c : problem.constraints) DOB_RETURN_IF_ERROR(ValidateWindowConstraint(c));
+  WindowResult result;
+  DOB_ASSIGN_OR_RETURN(result.box, Analyze(problem.problem, options));
+  const Deadline& deadline = options.deadline;
+  result.window = result.box.set;
+  result.exact = result.box.exact() && !result.box.conservative();
+  if (!problem.constraints.empty()) {
+    AnalysisOptions nominal_options;
+    nominal_options.limits = options.limits;
+    nominal_options.deadline = deadline;
+    DOB_ASSIGN_OR_RETURN(const AnalysisResult nominal, Analyze(AtNominal(problem.problem), nominal_options));
+    for (const WindowConstraint& c : problem.constraints) {
+      for (Loop loop : c.loops) {
+        DOB_RETURN_IF_ERROR(deadline.Check("the window's constraints"));
+        ConstraintSet answer;
+        answer.field = ConstraintField(c.kind);
+        answer.name = ConstraintName(c.kind);
+        answer.loop = loop;
+        BoundaryCondition evidence;
+        evidence.loop = loop;
+        evidence.constraint = answer.name;
+        const TransferInG0 f = ConstraintTransfer(c.kind, NominalLoopTransfers(problem.problem, loop));
+        DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, GainBelowOneSet(f, evidence, deadline));
+        answer.set = Intersect(nominal.loop(loop).found.set, gain.set);
+        answer.exact = gain.exact && nominal.loop(loop).found.exact;
+        result.exact = result.exact && answer.exact;
+        result.window = Intersect(result.window, answer.set);
+        result.constraints.push_back(std::move(answer));
+      }
+    }
+  }
+  if (!result.window.empty()) result.recommended = result.window.intervals.back();
+  result.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace dob
