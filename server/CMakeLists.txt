@@ -1,6 +1,7 @@
 # dob::server — transport only: handlers, the HTTP server (Boost.Beast/Asio, private to
 # src/http_server.cc and src/detail/request_parser.cc), the two binaries.
-add_library(dob_server src/handlers.cc src/problem.cc src/family_handler.cc src/config_flags.cc src/http_server.cc
+add_library(dob_server src/handlers.cc src/problem.cc src/family_handler.cc src/window_handler.cc src/config_flags.cc
+            src/http_server.cc
             src/static_handler.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_dashboard.cc
             ${CMAKE_CURRENT_BINARY_DIR}/embedded_openapi.cc)
 add_library(dob::server ALIAS dob_server)

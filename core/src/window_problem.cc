@@ -18,6 +18,11 @@ Overloaded(F...) -> Overloaded<F...>;
 Status ValidateWeight(const Weight& w, const std::string& path) {
   if (w.numerator.is_zero()) return InvalidArgument("the weight's numerator is zero", MemberPath(path, "numerator"));
   if (w.denominator.is_zero()) return InvalidArgument("the weight's denominator is zero", MemberPath(path, "denominator"));
+  if (w.denominator.degree() > kMaxWeightDegree) {
+    return LimitExceeded("the weight's denominator has degree " + std::to_string(w.denominator.degree()) +
+                             "; the limit is " + std::to_string(kMaxWeightDegree),
+                         MemberPath(path, "denominator"));
+  }
   if (w.numerator.degree() > w.denominator.degree()) {
     return InvalidArgument("the weight is improper (numerator degree " + std::to_string(w.numerator.degree()) +
                                " above denominator degree " + std::to_string(w.denominator.degree()) +

@@ -47,26 +47,6 @@ void PutStanding(Json& out, SetStanding standing, bool decided, const std::strin
   if (!decided) Put(out, "undecided_reason", undecided_reason);
 }
 
-}  // namespace detail
-
-namespace {
-
-using json = nlohmann::ordered_json;
-using detail::NumericSetJson;
-using detail::Put;
-using detail::PutStanding;
-
-using detail::IntegerJson;
-using Forms = detail::ExactForms;
-
-// An object with room for `keys` members: ordered_json keeps them in a vector, which would
-// otherwise grow (and move every member) several times per object.
-json ObjectFor(std::size_t keys) {
-  json out = json::object();
-  out.get_ref<json::object_t&>().reserve(keys);
-  return out;
-}
-
 const char* ConditionKindName(BoundaryCondition::Kind kind) {
   using Kind = BoundaryCondition::Kind;
   switch (kind) {
@@ -92,22 +72,23 @@ const char* ConditionSourceName(BoundaryCondition::Source source) {
   return "kharitonov";
 }
 
-json ConditionJson(const BoundaryCondition& c) {
+Json ConditionJson(const BoundaryCondition& c) {
   using Source = BoundaryCondition::Source;
   const char* kind = ConditionKindName(c.kind);
-  json out = ObjectFor(11);
-  Put(out, "loop", c.loop ? json(LoopName(*c.loop)) : json(nullptr));  // Analyze sets it on every condition
+  Json out = Json::object();
+  out.get_ref<Json::object_t&>().reserve(11);
+  Put(out, "loop", c.loop ? Json(LoopName(*c.loop)) : Json(nullptr));  // Analyze sets it on every condition
   Put(out, "source", ConditionSourceName(c.source));
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
   if (c.source == Source::kGainBound) Put(out, "constraint", c.constraint);
   if (c.source == Source::kVertex || c.source == Source::kEdge) {
-    json fixed = json::object();
+    Json fixed = Json::object();
     for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);
     Put(out, "parameters", std::move(fixed));  // the parameters held at a bound (exact)
   }
   if (c.source == Source::kEdge) {
     Put(out, "varying", c.varying);
-    Put(out, "kappa", c.kappa ? json(*c.kappa) : json(nullptr));  // numeric position on the edge
+    Put(out, "kappa", c.kappa ? Json(*c.kappa) : Json(nullptr));  // numeric position on the edge
     Put(out, "whole_edge", c.whole_edge);
   }
   Put(out, "condition", kind);
@@ -117,11 +98,33 @@ json ConditionJson(const BoundaryCondition& c) {
   return out;
 }
 
-json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
-  json out = json::array();
+Json ConditionsJson(const std::vector<BoundaryCondition>& conditions) {
+  Json out = Json::array();
   for (const auto& c : conditions) out.push_back(ConditionJson(c));
   return out;
 }
+
+}  // namespace detail
+
+namespace {
+
+using json = nlohmann::ordered_json;
+using detail::NumericSetJson;
+using detail::Put;
+using detail::PutStanding;
+using detail::ConditionsJson;
+
+using detail::IntegerJson;
+using Forms = detail::ExactForms;
+
+// An object with room for `keys` members: ordered_json keeps them in a vector, which would
+// otherwise grow (and move every member) several times per object.
+json ObjectFor(std::size_t keys) {
+  json out = json::object();
+  out.get_ref<json::object_t&>().reserve(keys);
+  return out;
+}
+
 
 // Builds one response. The same endpoint appears several times (g_lower, its loop, the
 // stable sets), so each number's forms are computed once per response. The refinements run

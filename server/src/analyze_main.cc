@@ -41,6 +41,7 @@
 #include "server/batch_handler.h"
 #include "server/config_flags.h"
 #include "server/family_handler.h"
+#include "server/window_handler.h"
 #include "server/handlers.h"
 #include "server/version.h"
 
@@ -54,6 +55,7 @@ constexpr std::string_view kHelpHead = R"(NAME
 SYNOPSIS
        dob-analyze [OPTION]... [FILE|-]
        dob-analyze --family [OPTION]... [FILE|-]
+       dob-analyze --window [OPTION]... [FILE|-]
        dob-analyze --batch [OPTION]... [FILE|-]
 
 DESCRIPTION
@@ -63,6 +65,8 @@ DESCRIPTION
        conditions that set each end.
 
        With --family the input is a POST /v1/family body: a polynomial family given directly.
+       With --window it is a POST /v1/window body: a g-lower request with the bandwidth window's
+       constraints (unmodelled dynamics, performance, a sensitivity peak; docs/window.md).
        With --batch it is a POST /v1/batch body: NDJSON, one g-lower request per line with an
        optional "id". One output line per request line is printed in input order as lines
        finish, on --batch-workers threads; a bad line never stops the batch, its output line
@@ -75,6 +79,7 @@ DESCRIPTION
 OPTIONS
        --pretty  indent the answer (not with --batch, whose answers are one line each)
        --family  the input is a POST /v1/family body
+       --window  the input is a POST /v1/window body
        --batch   the input is NDJSON, one g-lower request per line
        --progress
               report the progress of a batch on standard error (lines done of the total, lines
@@ -101,6 +106,8 @@ EXIT STATUS
 EXAMPLES
        The dissertation's interval example (g_lower = 24.0173230361747):
               dob-analyze --pretty examples/paper-interval.json
+       The window of the dissertation's §3.2.1 weight on the interval example:
+              dob-analyze --window --pretty examples/window-paper.json
        A family with a free parameter, from standard input:
               echo '{"coefficients": [1, "g", 1, 1], "free": {"name": "g", "range": [0, 5]}}' | dob-analyze --family
        A batch with progress, counting the lines that failed:
@@ -367,13 +374,15 @@ int main(int argc, char** argv) {
   if (dob::Status limits = dob::ApplyLimitFlags(args, config); !limits.ok()) {
     return Refuse(out, limits, 400, kExitInvalid);
   }
-  bool pretty = false, family = false, batch = false;
+  bool pretty = false, family = false, window = false, batch = false;
   std::optional<bool> progress_flag;
   for (const std::string& a : args) {
     if (a == "--pretty") {
       pretty = true;
     } else if (a == "--family") {
       family = true;
+    } else if (a == "--window") {
+      window = true;
     } else if (a == "--batch") {
       batch = true;
     } else if (a == "--progress" || a == "--no-progress") {
@@ -390,8 +399,8 @@ int main(int argc, char** argv) {
                                        "\" (usage: dob-analyze [OPTION]... [FILE|-]; try --help)"),
                   400, kExitInvalid);
   }
-  if (batch && family) {
-    return Refuse(out, dob::InvalidArgument("--batch and --family exclude each other"), 400, kExitInvalid);
+  if (static_cast<int>(batch) + static_cast<int>(family) + static_cast<int>(window) > 1) {
+    return Refuse(out, dob::InvalidArgument("--batch, --family and --window exclude each other"), 400, kExitInvalid);
   }
   if (batch && pretty) {
     return Refuse(out, dob::InvalidArgument("--pretty does not apply to --batch: each answer is one NDJSON line"), 400,
@@ -419,7 +428,9 @@ int main(int argc, char** argv) {
   const std::string_view body = input.text();
 
   if (!batch) {
-    const dob::HttpReply reply = family ? dob::HandleFamily(body, config, pretty) : dob::HandleGLower(body, config, pretty);
+    const dob::HttpReply reply = family   ? dob::HandleFamily(body, config, pretty)
+                                 : window ? dob::HandleWindow(body, config, pretty)
+                                          : dob::HandleGLower(body, config, pretty);
     if (reply.status != 200) Say(ProblemLine(reply.body));
     return Finish(out, reply.body, ExitCodeForReply(reply));
   }

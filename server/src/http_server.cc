@@ -38,6 +38,7 @@
 #include "server/batch_handler.h"
 #include "detail/request_parser.h"
 #include "server/family_handler.h"
+#include "server/window_handler.h"
 #include "server/http_routes.h"
 #include "server/static_handler.h"
 #include "server/sweep_handler.h"
@@ -456,8 +457,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
     RunOnWorker(
         [body = std::move(parser_->body()), config = &service(), deadline = deadline_, pretty = pretty_,
          id = route_->id]() mutable {
-          HttpReply reply = id == RouteId::kFamily ? HandleFamily(body, *config, deadline, pretty)
-                                                   : HandleGLower(body, *config, deadline, pretty);
+          HttpReply reply = id == RouteId::kFamily   ? HandleFamily(body, *config, deadline, pretty)
+                            : id == RouteId::kWindow ? HandleWindow(body, *config, deadline, pretty)
+                                                     : HandleGLower(body, *config, deadline, pretty);
           ReleaseLargeBody(body);
           return reply;
         },

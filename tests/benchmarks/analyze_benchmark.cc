@@ -18,6 +18,11 @@
 //   BM_MarginsPaperInterval,  RobustnessMargin() of both loops at 5 bandwidths (1, 10, 25, 100,
 //   BM_MarginsPaperAffine     1000; families prepared once) — target ≤ 20 ms.
 //   BM_CrossCheckPaperAffine  Analyze() with cross_check (Brent, NLopt, Ipopt per loop).
+// The bandwidth window (issue 15, docs/window.md):
+//   BM_WindowSection321/n     AnalyzeWindow() on the paper's interval box, DOb order n = 1..4,
+//                             W_S = (2s+120)/(s+600) and W_P = (0.5s+10)/(s+0.5) on both loops:
+//                             robust stability and nominal performance, exact — target at n = 1:
+//                             median ≤ 20 ms.
 // One iteration is one request; times are per analysis (µs). Each benchmark runs
 // kRepetitions times and reports mean/median/stddev/cv/min over them — quote the median.
 // A request that does not decode or answer 200 marks the benchmark as errored and makes the
@@ -36,6 +41,7 @@
 #include "server/handlers.h"
 #include "solvers/analyze.h"
 #include "solvers/numeric/plots.h"
+#include "solvers/window.h"
 #include "tests/load/corpus.h"
 
 namespace {
@@ -272,6 +278,29 @@ void BM_NumericPaperInterval(benchmark::State& state) { NumericExample(state, "p
 void BM_NumericPaperAffine(benchmark::State& state) { NumericExample(state, "paper-affine.json", false); }
 void BM_CrossCheckPaperAffine(benchmark::State& state) { NumericExample(state, "paper-affine.json", true); }
 
+void BM_WindowSection321(benchmark::State& state) {
+  const auto descending = [](std::vector<dob::Rational> c) {
+    std::reverse(c.begin(), c.end());
+    return dob::Polynomial(std::move(c));
+  };
+  if (!HavePaperBody(state)) return;
+  dob::StatusOr<dob::GLowerRequest> request = dob::DecodeGLowerRequest(PaperBody());
+  if (!request.ok()) return Fail(state, "paper-interval.json: " + request.status().message());
+  dob::WindowProblem window{request->problem, {}};
+  window.problem.dob.order = static_cast<int>(state.range(0));
+  const std::vector<dob::Loop> both = {dob::Loop::kInner, dob::Loop::kOuter};
+  window.constraints.push_back(
+      {dob::UnmodelledDynamics{{descending({2, 120}), descending({1, 600})}}, both});
+  window.constraints.push_back(
+      {dob::NominalPerformance{{descending({dob::MakeRational(1, 2), 10}), descending({1, dob::MakeRational(1, 2)})}},
+       both});
+  for (auto _ : state) {
+    dob::StatusOr<dob::WindowResult> result = dob::AnalyzeWindow(window, {});
+    if (!result.ok()) return Fail(state, "AnalyzeWindow: " + result.status().message());
+    benchmark::DoNotOptimize(result->window);
+  }
+}
+
 void PlotsExample(benchmark::State& state, const char* name) {
   dob::GLowerRequest request;
   dob::AnalysisOptions options;
@@ -332,6 +361,7 @@ BENCHMARK(BM_AnalyzePaperAffine)->Apply(Configure)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_NumericPaperInterval)->Apply(Configure);
 BENCHMARK(BM_NumericPaperAffine)->Apply(Configure);
 BENCHMARK(BM_PlotsPaperInterval)->Apply(Configure);
+BENCHMARK(BM_WindowSection321)->Apply(Configure)->DenseRange(1, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlotsPaperAffine)->Apply(Configure);
 BENCHMARK(BM_MarginsPaperInterval)->Apply(Configure);
 BENCHMARK(BM_MarginsPaperAffine)->Apply(Configure);

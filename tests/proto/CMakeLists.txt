@@ -6,3 +6,5 @@ dob_add_test(proto_family_test SOURCES family_request_test.cc family_response_te
              LIBS dob::proto nlohmann_json::nlohmann_json)
 # POST /v1/batch lines and POST /v1/sweep requests (proto/batch.h, proto/sweep.h).
 dob_add_test(proto_batch_sweep_test SOURCES batch_sweep_test.cc LIBS dob::proto nlohmann_json::nlohmann_json)
+# POST /v1/window (proto/window_request.h, proto/window_response.h).
+dob_add_test(proto_window_test SOURCES window_test.cc LIBS dob::proto nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# dob-analyze --family: a POST /v1/family body from a file or stdin; the answer on stdout and
-# exit 0, or the problem on stdout and exit 2 (invalid input) / 3 (a limit).
+# dob-analyze --family (and --window, at the end): a POST /v1/family body from a file or stdin;
+# the answer on stdout and exit 0, or the problem on stdout and exit 2 (invalid input) / 3 (a limit).
 # Usage: family_cli_test.sh PATH/TO/dob-analyze REPO_ROOT
 set -u
 bin=$1
@@ -51,5 +51,14 @@ expect_in "bad method" '"pointer":"/method"'
 # 8. --help mentions the flag.
 run "help" 0 --help
 expect_in "help" '--family'
+
+# 9. dob-analyze --window on the README's window example (docs/window.md): the summary's window,
+#    and --window with --family refused (exit 2).
+run "window" 0 --window "$root/examples/window-paper.json"
+expect_in "window" '"summary":"use g0 in (24.0173, 512.552) rad/s'
+run "window and family" 2 --window --family "$root/examples/window-paper.json"
+expect_in "window and family" 'exclude each other'
+run "help window" 0 --help
+expect_in "help window" '--window'
 
 finish

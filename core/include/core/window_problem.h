@@ -48,10 +48,14 @@ const char* ConstraintField(const ConstraintKind& kind);
 // Its bound in words, e.g. "unmodelled dynamics, ‖W·T‖∞ < 1".
 std::string ConstraintName(const ConstraintKind& kind);
 
+// The largest degree of a weight's denominator (its numerator's is at most that, a proper weight):
+// the gain bound's polynomial in ω² grows with it (docs/api.md "Limits").
+inline constexpr int kMaxWeightDegree = 10;
+
 // Checks what makes a constraint meaningless: a weight that is zero, improper (it has no finite
 // bound), with a denominator that is not Hurwitz (an unstable weight bounds nothing), or with a
-// common factor (cancel it); a limit M ≤ 0; no loop, or a loop named twice. Cost: one gcd and
-// one Hurwitz test per weight.
+// common factor (cancel it); a limit M ≤ 0; no loop, or a loop named twice (InvalidArgument); a
+// weight above kMaxWeightDegree (LimitExceeded). Cost: one gcd and one Hurwitz test per weight.
 Status ValidateWindowConstraint(const WindowConstraint& constraint);
 
 }  // namespace dob

@@ -27,6 +27,11 @@ StatusOr<Json> ExactSetJson(const StableSetInG0& set, ExactFormsMemo& memo, cons
 // A numeric stable set: [{"from", "to"}], to = null for +∞.
 Json NumericSetJson(const std::vector<NumericInterval>& set);
 
+// A boundary condition: {"loop", "source", ..., "condition", "order", "description"} (docs/api.md
+// "limited_by"), and a list of them.
+Json ConditionJson(const BoundaryCondition& condition);
+Json ConditionsJson(const std::vector<BoundaryCondition>& conditions);
+
 // Whether the answer decides and what its set is: "stable_set_is", "decided", and
 // "undecided_reason" when it does not decide.
 void PutStanding(Json& out, SetStanding standing, bool decided, const std::string& undecided_reason);

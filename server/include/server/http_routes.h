@@ -46,12 +46,12 @@ struct RequestHead {
   bool HasQueryFlag(std::string_view name) const;  // "?pretty", "?a&pretty=1"
 };
 
-enum class RouteId { kGLower, kFamily, kBatch, kSweep, kHealthz, kReadyz, kMetrics, kDashboard, kOpenApi };
+enum class RouteId { kGLower, kFamily, kWindow, kBatch, kSweep, kHealthz, kReadyz, kMetrics, kDashboard, kOpenApi };
 
 // How a route's requests are served.
 enum class RouteKind {
   kProbe,     // answered by the I/O thread at once (/healthz, /readyz, /metrics, GET /, /openapi.json)
-  kAnalysis,  // one analysis on the worker pool (g-lower, family, sweep)
+  kAnalysis,  // one analysis on the worker pool (g-lower, family, window, sweep)
   kBatch,     // NDJSON lines on the worker pool, streamed back (batch)
 };
 
@@ -63,9 +63,10 @@ struct Route {
   std::string_view summary;  // for the 404 problem's list
 };
 
-inline constexpr std::array<Route, 9> kRouteTable = {{
+inline constexpr std::array<Route, 10> kRouteTable = {{
     {RouteId::kGLower, "/v1/g-lower", "POST", RouteKind::kAnalysis, "robustly stable g0 of a DOb loop"},
     {RouteId::kFamily, "/v1/family", "POST", RouteKind::kAnalysis, "robust stability of a polynomial family"},
+    {RouteId::kWindow, "/v1/window", "POST", RouteKind::kAnalysis, "the bandwidth window: g0 that meet every constraint"},
     {RouteId::kBatch, "/v1/batch", "POST", RouteKind::kBatch, "NDJSON g-lower requests, streamed answers"},
     {RouteId::kSweep, "/v1/sweep", "POST", RouteKind::kAnalysis, "one g-lower request at many values"},
     {RouteId::kHealthz, "/healthz", "GET", RouteKind::kProbe, "liveness"},
