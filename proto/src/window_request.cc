@@ -73,14 +73,19 @@ StatusOr<WindowConstraint> DecodeConstraint(const JsonNode& n, const std::string
         }
       }
     } else {
-      DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, pointer, {"weight", "loops"}));
+      DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, pointer, {"weight", "robust", "loops"}));
     }
     DOB_ASSIGN_OR_RETURN(const JsonNode* weight, RequiredMember(n, pointer, "weight"));
     DOB_ASSIGN_OR_RETURN(Weight w, DecodeWeight(*weight, field, limits, deadline));
     if (field == "unstructured") {
       c.kind = UnmodelledDynamics{std::move(w)};
     } else {
-      c.kind = NominalPerformance{std::move(w)};
+      bool robust = false;
+      if (const JsonNode* r = n.Find("robust")) {
+        if (r->kind != JsonNode::Kind::kBool) return InvalidArgument("expected true or false", pointer + "/robust");
+        robust = r->boolean;
+      }
+      c.kind = NominalPerformance{std::move(w), robust};
     }
   }
   if (const JsonNode* loops = n.Find("loops")) {

@@ -1,7 +1,9 @@
 #include "solvers/window.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <utility>
 
 #include "core/loop_transfer.h"
@@ -107,23 +109,58 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
     nominal_options.limits = options.limits;
     nominal_options.deadline = deadline;
     DOB_ASSIGN_OR_RETURN(const AnalysisResult nominal, Analyze(AtNominal(problem.problem), nominal_options));
+    // One constraint on one loop: its own set (internal stability at Δ = 0 and its gain bound),
+    // met with the window.
+    using Decide = std::function<StatusOr<GainBoundSetResult>(const BoundaryCondition&, const LoopTransfers&)>;
+    const auto record = [&](const std::string& field, const std::string& name, Loop loop, const Decide& decide) -> Status {
+      DOB_RETURN_IF_ERROR(deadline.Check("the window's constraints"));
+      ConstraintSet answer;
+      answer.field = field;
+      answer.name = name;
+      answer.loop = loop;
+      BoundaryCondition evidence;
+      evidence.loop = loop;
+      evidence.constraint = name;
+      DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, decide(evidence, NominalLoopTransfers(problem.problem, loop)));
+      answer.set = Intersect(nominal.loop(loop).found.set, gain.set);
+      answer.exact = gain.exact && nominal.loop(loop).found.exact;
+      result.exact = result.exact && answer.exact;
+      result.window = Intersect(result.window, answer.set);
+      result.constraints.push_back(std::move(answer));
+      return Status::Ok();
+    };
     for (const WindowConstraint& c : problem.constraints) {
       for (Loop loop : c.loops) {
-        DOB_RETURN_IF_ERROR(deadline.Check("the window's constraints"));
-        ConstraintSet answer;
-        answer.field = ConstraintField(c.kind);
-        answer.name = ConstraintName(c.kind);
-        answer.loop = loop;
-        BoundaryCondition evidence;
-        evidence.loop = loop;
-        evidence.constraint = answer.name;
-        const TransferInG0 f = ConstraintTransfer(c.kind, NominalLoopTransfers(problem.problem, loop));
-        DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, GainBelowOneSet(f, evidence, deadline));
-        answer.set = Intersect(nominal.loop(loop).found.set, gain.set);
-        answer.exact = gain.exact && nominal.loop(loop).found.exact;
-        result.exact = result.exact && answer.exact;
-        result.window = Intersect(result.window, answer.set);
-        result.constraints.push_back(std::move(answer));
+        DOB_RETURN_IF_ERROR(record(ConstraintField(c.kind), ConstraintName(c.kind), loop,
+                                   [&](const BoundaryCondition& evidence, const LoopTransfers& t) {
+                                     return GainBelowOneSet(ConstraintTransfer(c.kind, t), evidence, deadline);
+                                   }));
+      }
+    }
+    // Robust performance, on request: the performance weight's loops, each with the unstructured
+    // weight of that loop.
+    for (const WindowConstraint& c : problem.constraints) {
+      const auto* performance = std::get_if<NominalPerformance>(&c.kind);
+      if (performance == nullptr || !performance->robust) continue;
+      for (Loop loop : c.loops) {
+        const UnmodelledDynamics* dynamics = nullptr;
+        for (const WindowConstraint& d : problem.constraints) {
+          const auto* u = std::get_if<UnmodelledDynamics>(&d.kind);
+          if (u != nullptr && std::find(d.loops.begin(), d.loops.end(), loop) != d.loops.end()) dynamics = u;
+        }
+        if (dynamics == nullptr) {
+          return InvalidArgument(std::string("robust performance on the ") + LoopName(loop) +
+                                     " loop needs the unstructured weight W on that loop too",
+                                 "performance.robust");
+        }
+        DOB_RETURN_IF_ERROR(record(
+            "robust_performance", "robust performance, ‖|W_P·S| + |W·T|‖∞ < 1", loop,
+            [&](const BoundaryCondition& evidence, const LoopTransfers& t) {
+              return SumOfGainsBelowOneSet(
+                  Weighted(performance->weight.numerator, performance->weight.denominator, t.sensitivity),
+                  Weighted(dynamics->weight.numerator, dynamics->weight.denominator, t.complementary_sensitivity),
+                  evidence, deadline);
+            }));
       }
     }
   }

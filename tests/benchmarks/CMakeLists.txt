@@ -14,7 +14,7 @@ target_compile_definitions(analyze_benchmark PRIVATE DOB_SOURCE_DIR="${PROJECT_S
 target_include_directories(analyze_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_test(NAME analyze_benchmark_smoke COMMAND analyze_benchmark --benchmark_min_time=0.01
-         --benchmark_filter=^BM_\(AnalyzePaper|HandlePaper|HandleCorpus|Decode|Encode|Numeric|Plots|Margins|CrossCheck|EdgeScaling/[23]$\))
+         --benchmark_filter=^BM_\(AnalyzePaper|HandlePaper|HandleCorpus|Decode|Encode|Numeric|Plots|Margins|CrossCheck|EdgeScaling/[23]/|WindowSection321/1/\))
 set_tests_properties(analyze_benchmark_smoke PROPERTIES TIMEOUT 300)
 
 # deadline_slack: how late the worst limit-sized requests answer 504 after deadlines of

@@ -23,6 +23,8 @@
 //                             W_S = (2s+120)/(s+600) and W_P = (0.5s+10)/(s+0.5) on both loops:
 //                             robust stability and nominal performance, exact — target at n = 1:
 //                             median ≤ 20 ms.
+//   BM_WindowRobustPerformance/n  the same with robust performance on both loops (the squared
+//                             condition; no target: the issue asks for the table).
 // One iteration is one request; times are per analysis (µs). Each benchmark runs
 // kRepetitions times and reports mean/median/stddev/cv/min over them — quote the median.
 // A request that does not decode or answer 200 marks the benchmark as errored and makes the
@@ -278,7 +280,7 @@ void BM_NumericPaperInterval(benchmark::State& state) { NumericExample(state, "p
 void BM_NumericPaperAffine(benchmark::State& state) { NumericExample(state, "paper-affine.json", false); }
 void BM_CrossCheckPaperAffine(benchmark::State& state) { NumericExample(state, "paper-affine.json", true); }
 
-void BM_WindowSection321(benchmark::State& state) {
+void WindowSection321(benchmark::State& state, bool robust) {
   const auto descending = [](std::vector<dob::Rational> c) {
     std::reverse(c.begin(), c.end());
     return dob::Polynomial(std::move(c));
@@ -292,7 +294,7 @@ void BM_WindowSection321(benchmark::State& state) {
   window.constraints.push_back(
       {dob::UnmodelledDynamics{{descending({2, 120}), descending({1, 600})}}, both});
   window.constraints.push_back(
-      {dob::NominalPerformance{{descending({dob::MakeRational(1, 2), 10}), descending({1, dob::MakeRational(1, 2)})}},
+      {dob::NominalPerformance{{descending({dob::MakeRational(1, 2), 10}), descending({1, dob::MakeRational(1, 2)})}, robust},
        both});
   for (auto _ : state) {
     dob::StatusOr<dob::WindowResult> result = dob::AnalyzeWindow(window, {});
@@ -300,6 +302,9 @@ void BM_WindowSection321(benchmark::State& state) {
     benchmark::DoNotOptimize(result->window);
   }
 }
+
+void BM_WindowSection321(benchmark::State& state) { WindowSection321(state, false); }
+void BM_WindowRobustPerformance(benchmark::State& state) { WindowSection321(state, true); }
 
 void PlotsExample(benchmark::State& state, const char* name) {
   dob::GLowerRequest request;
@@ -362,6 +367,7 @@ BENCHMARK(BM_NumericPaperInterval)->Apply(Configure);
 BENCHMARK(BM_NumericPaperAffine)->Apply(Configure);
 BENCHMARK(BM_PlotsPaperInterval)->Apply(Configure);
 BENCHMARK(BM_WindowSection321)->Apply(Configure)->DenseRange(1, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WindowRobustPerformance)->Apply(Configure)->DenseRange(1, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlotsPaperAffine)->Apply(Configure);
 BENCHMARK(BM_MarginsPaperInterval)->Apply(Configure);
 BENCHMARK(BM_MarginsPaperAffine)->Apply(Configure);

@@ -20,7 +20,7 @@ std::string Body(const std::string& extra) { return std::string("{") + kBox + ex
 TEST(DecodeWindowRequestTest, ConstraintsAndTheirDefaults) {
   StatusOr<WindowRequest> r = DecodeWindowRequest(Body(R"(, "require": ["outer"],
       "unstructured": {"weight": {"numerator": [2, 120], "denominator": [1, 600]}, "form": "multiplicative", "delta": "complex"},
-      "performance": {"weight": {"numerator": [0.5, 10], "denominator": [1, 0.5]}, "loops": ["inner", "outer"]},
+      "performance": {"weight": {"numerator": [0.5, 10], "denominator": [1, 0.5]}, "robust": true, "loops": ["inner", "outer"]},
       "sensitivity_peak": {"limit": "3/2"})"));
   ASSERT_TRUE(r.ok()) << r.status().message() << " at " << r.status().field();
   ASSERT_EQ(r->constraints.size(), 3u);
@@ -32,6 +32,7 @@ TEST(DecodeWindowRequestTest, ConstraintsAndTheirDefaults) {
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->weight.denominator, Polynomial({MakeRational(1, 2), 1}));  // 0.5 read as 1/2
   EXPECT_EQ(r->constraints[1].loops, (std::vector<Loop>{Loop::kInner, Loop::kOuter}));
+  EXPECT_TRUE(p->robust);
   const auto* m = std::get_if<SensitivityPeak>(&r->constraints[2].kind);
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->limit, MakeRational(3, 2));
@@ -54,6 +55,8 @@ TEST(DecodeWindowRequestTest, RefusalsNameTheField) {
       {R"(, "performance": {"weight": {"numerator": [1], "denominator": [1, 1]}, "loops": ["middle"]})",
        StatusCode::kInvalidArgument, "/performance/loops/0"},
       {R"(, "sensitivity_peak": {"limit": "two"})", StatusCode::kInvalidArgument, "/sensitivity_peak/limit"},
+      {R"(, "performance": {"weight": {"numerator": [1], "denominator": [1, 1]}, "robust": 1})", StatusCode::kInvalidArgument,
+       "/performance/robust"},
       {R"(, "sensitivity_peak": {"limit": 2, "extra": 1})", StatusCode::kInvalidArgument, "/sensitivity_peak/extra"},
       {R"(, "at_g0": [10])", StatusCode::kInvalidArgument, "/at_g0"},
       {R"(, "plots": true)", StatusCode::kInvalidArgument, "/plots"},

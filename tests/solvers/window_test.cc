@@ -99,6 +99,30 @@ TEST(AnalyzeWindowTest, SensitivityPeakClosedForm) {
   EXPECT_NE(one.Summary().find("sensitivity peak, ‖S‖∞ < 1 (inner loop) holds for no g0"), std::string::npos) << one.Summary();
 }
 
+// Robust performance on request (the inner loop; its set agrees with a dense grid in
+// tests/solvers/exact/gain_bound_set_test.cc): it cuts the window to (24.0173…, 232.264…).
+TEST(AnalyzeWindowTest, RobustPerformanceOnRequest) {
+  const Weight wp{Descending({MakeRational(1, 2), 10}), Descending({1, MakeRational(1, 2)})};
+  WindowProblem w{testing::PaperProblem(),
+                  {Unmodelled(Descending({2, 120}), Descending({1, 600}), {Loop::kInner, Loop::kOuter}),
+                   {NominalPerformance{wp, /*robust=*/true}, {Loop::kInner}}}};
+  StatusOr<WindowResult> r = AnalyzeWindow(w, {});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->constraints.size(), 4u);  // W·T on both loops, W_P·S and the robust bound on the inner one
+  const ConstraintSet& robust = r->constraints[3];
+  EXPECT_EQ(robust.field, "robust_performance");
+  EXPECT_EQ(robust.loop, Loop::kInner);
+  ASSERT_EQ(robust.set.intervals.size(), 1u);
+  EXPECT_EQ(r->Summary().rfind("use g0 in (24.0173, 232.264) rad/s", 0), 0u) << r->Summary();
+  // Without the unstructured weight on the loop, robust performance cannot be asked for.
+  WindowProblem missing{testing::PaperProblem(),
+                        {Unmodelled(Descending({2, 120}), Descending({1, 600}), {Loop::kInner}),
+                         {NominalPerformance{wp, true}, {Loop::kOuter}}}};
+  const Status refused = AnalyzeWindow(missing, {}).status();
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(refused.field(), "performance.robust");
+}
+
 TEST(AnalyzeWindowTest, RefusesMeaninglessConstraints) {
   const auto refusal = [](WindowConstraint c) {
     return AnalyzeWindow({testing::PaperProblem(), {std::move(c)}}, {}).status();

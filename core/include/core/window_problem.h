@@ -25,9 +25,11 @@ struct UnmodelledDynamics {
   Weight weight;
 };
 
-// Nominal performance ‖W_P·S‖∞ < 1.
+// Nominal performance ‖W_P·S‖∞ < 1; with `robust`, robust performance ‖|W_P·S| + |W·T|‖∞ < 1 too,
+// with the unstructured weight W of the same loop (the textbook condition; costly: docs/window.md).
 struct NominalPerformance {
   Weight weight;
+  bool robust = false;
 };
 
 // A peak limit ‖S‖∞ < M (e.g. M = 2, 6 dB).

@@ -2,7 +2,7 @@
 // plus any of the constraints of the bandwidth window (docs/window.md):
 //   "unstructured":     {"weight": {"numerator", "denominator"}, "form": "multiplicative",
 //                        "delta": "complex", "loops": [...]}
-//   "performance":      {"weight": {...}, "loops": [...]}
+//   "performance":      {"weight": {...}, "robust": false, "loops": [...]}
 //   "sensitivity_peak": {"limit": M, "loops": [...]}
 // Weights are exact coefficient lists in descending powers of s. "loops" defaults to the body's
 // "require". A window reports sets, not single bandwidths: "at_g0", "margins", "cross_check" and

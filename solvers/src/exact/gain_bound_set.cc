@@ -33,16 +33,45 @@ StatusOr<GainBoundSetResult> GainBelowOneSet(const TransferInG0& f, const Bounda
                            "its gain has no finite bound");
   }
   const BivariatePolynomial d2 = SquaredMagnitudeOnAxis(f.denominator);
-  const BivariatePolynomial n2 = SquaredMagnitudeOnAxis(f.numerator);
-  const int m = d2.degree_in_y();
-  std::vector<Polynomial> p_coefficients = d2.coefficients();
-  for (int i = 0; i <= n2.degree_in_y(); ++i) p_coefficients[static_cast<std::size_t>(i)] -= n2.coefficients()[static_cast<std::size_t>(i)];
-  // The coefficient at the top power of |D|²: |F(j∞)| < 1 needs it > 0. Zero for every g0 means
-  // |F(j∞)| = 1 identically: no g0 meets the bound.
-  const Polynomial top = p_coefficients[static_cast<std::size_t>(m)];
+  return PositiveOnHalfLineSet(d2 - SquaredMagnitudeOnAxis(f.numerator), d2.degree_in_y(), evidence, deadline);
+}
+
+StatusOr<GainBoundSetResult> SumOfGainsBelowOneSet(const TransferInG0& a, const TransferInG0& b,
+                                                   const BoundaryCondition& evidence, const Deadline& deadline) {
+  for (const TransferInG0* f : {&a, &b}) {
+    if (f->denominator.is_zero()) return InvalidArgument("a transfer function's denominator is zero");
+    if (f->numerator.degree_in_y() > f->denominator.degree_in_y()) {
+      return InvalidArgument("a transfer function is improper: its gain has no finite bound");
+    }
+  }
+  // Over the common denominator E = |Da|²|Db|²: |a|² = A/E and |b|² = B/E, so |a| + |b| < 1 iff
+  // E − A − B > 0 and (E − A − B)² − 4AB > 0 (docs/window.md §2).
+  const BivariatePolynomial da = SquaredMagnitudeOnAxis(a.denominator), db = SquaredMagnitudeOnAxis(b.denominator);
+  const BivariatePolynomial e = da * db;
+  const BivariatePolynomial big_a = SquaredMagnitudeOnAxis(a.numerator) * db;
+  const BivariatePolynomial big_b = SquaredMagnitudeOnAxis(b.numerator) * da;
+  const BivariatePolynomial first = e - big_a - big_b;
+  const BivariatePolynomial four = BivariatePolynomial::InY(Polynomial::Constant(4));
+  DOB_ASSIGN_OR_RETURN(GainBoundSetResult squares, PositiveOnHalfLineSet(first, e.degree_in_y(), evidence, deadline));
+  if (squares.set.empty()) return squares;
+  DOB_ASSIGN_OR_RETURN(GainBoundSetResult sum,
+                       PositiveOnHalfLineSet(first * first - four * big_a * big_b, 2 * e.degree_in_y(), evidence, deadline));
+  sum.set = Intersect(squares.set, sum.set);
+  sum.exact = sum.exact && squares.exact;
+  sum.critical_points += squares.critical_points;
+  return sum;
+}
+
+StatusOr<GainBoundSetResult> PositiveOnHalfLineSet(const BivariatePolynomial& p, int m, const BoundaryCondition& evidence,
+                                                   const Deadline& deadline) {
   GainBoundSetResult result;
-  if (top.is_zero()) return result;
-  const BivariatePolynomial p(std::move(p_coefficients));
+  if (p.degree_in_y() > m) {
+    return InvalidArgument("the polynomial's degree in x is above the formal degree " + std::to_string(m));
+  }
+  // The coefficient at the formal top power: the bound at ω → ∞ needs it > 0. Zero for every g0
+  // (|F(j∞)| = 1 identically): no g0 meets the bound.
+  if (p.degree_in_y() < m) return result;
+  const Polynomial top = p.coefficients()[static_cast<std::size_t>(m)];
   DOB_RETURN_IF_ERROR(deadline.Check("a gain bound"));
   DOB_ASSIGN_OR_RETURN(ContentAndPrimitivePart split, ContentAndPrimitivePartInY(p, deadline));
   const BivariatePolynomial& primitive = split.primitive;

@@ -165,6 +165,54 @@ TEST(GainBelowOneSetTest, PerformanceBoundsFromBelowAsTheGridSays) {
   }
 }
 
+double PeakSum(const TransferInG0& a, const TransferInG0& b, double g0) {
+  double peak = 0;
+  for (int i = 0; i <= 10000; ++i) {
+    const double omega = std::pow(10.0, -3.0 + 10.0 * i / 10000.0);
+    peak = std::max(peak, std::abs(At(a.numerator, g0, omega) / At(a.denominator, g0, omega)) +
+                              std::abs(At(b.numerator, g0, omega) / At(b.denominator, g0, omega)));
+  }
+  return peak;
+}
+
+// Robust performance ‖|W_P·S| + |W_S·T|‖∞ < 1 on §3.2.1 (order 1): the inner loop's set is one
+// bounded interval whose ends the grid finds by bisection. The outer loop's set is empty: as
+// ω → ∞, Q → 0 and Gn·C → 1·0.5 = 1/2, so S → 2/3 and T → 1/3, and the sum tends to
+// |W_P(∞)|·2/3 + |W_S(∞)|·1/3 = 0.5·2/3 + 2·1/3 = 1 for every g0 (by hand): the supremum is 1, not
+// below it. The grid sees the sum approach 1 at every g0 it tries.
+TEST(SumOfGainsBelowOneSetTest, RobustPerformanceAgreesWithADenseGrid) {
+  const Polynomial wp_numerator = Descending({MakeRational(1, 2), 10}), wp_denominator = Descending({1, MakeRational(1, 2)});
+  const auto transfers = [&](Loop loop) {
+    const LoopTransfers t = NominalLoopTransfers(Section321(1), loop);
+    return std::make_pair(Weighted(wp_numerator, wp_denominator, t.sensitivity),
+                          Weighted(kWsNumerator, kWsDenominator, t.complementary_sensitivity));
+  };
+  const auto [a, b] = transfers(Loop::kInner);
+  StatusOr<GainBoundSetResult> inner = SumOfGainsBelowOneSet(a, b, Evidence("robust performance"));
+  ASSERT_TRUE(inner.ok()) << inner.status().message();
+  ASSERT_EQ(inner->set.intervals.size(), 1u);
+  const G0Interval& only = inner->set.intervals[0];
+  ASSERT_TRUE(only.to.has_value());
+  const double lo = only.from.value.ToDouble(), hi = only.to->value.ToDouble();
+  ASSERT_GT(lo, 0);
+  const auto crossing = [&](double from, double to) {
+    const bool from_inside = PeakSum(a, b, from) < 1;
+    for (int i = 0; i < 24; ++i) {
+      const double mid = std::sqrt(from * to);
+      ((PeakSum(a, b, mid) < 1) == from_inside ? from : to) = mid;
+    }
+    return std::sqrt(from * to);
+  };
+  EXPECT_NEAR(crossing(lo / 2, std::sqrt(lo * hi)), lo, 1e-3 * lo);
+  EXPECT_NEAR(crossing(std::sqrt(lo * hi), hi * 2), hi, 1e-3 * hi);
+  const auto [c, d] = transfers(Loop::kOuter);
+  StatusOr<GainBoundSetResult> outer = SumOfGainsBelowOneSet(c, d, Evidence("robust performance"));
+  ASSERT_TRUE(outer.ok()) << outer.status().message();
+  EXPECT_TRUE(outer->set.empty());
+  for (double g : {0.1, 1.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 10000.0}) EXPECT_GT(PeakSum(c, d, g), 1 - 1e-3) << g;
+  ASSERT_EQ(outer->set.intervals.size(), 0u);
+}
+
 // Closed forms: |F| ≡ 1 (never below 1), |F| ≡ 1/2 (always), a proper F whose gain is 1 at
 // ω → ∞ for every g0 (s/(s + g0)), and an improper F (refused).
 TEST(GainBelowOneSetTest, TrivialTransferFunctions) {

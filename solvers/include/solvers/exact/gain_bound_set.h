@@ -47,4 +47,18 @@ struct GainBoundSetResult {
 StatusOr<GainBoundSetResult> GainBelowOneSet(const TransferInG0& f, const BoundaryCondition& evidence,
                                              const Deadline& deadline = Deadline::Never());
 
+// sup_ω (|a(jω)| + |b(jω)|) < 1, the textbook robust-performance condition ‖|W_P·S| + |W·T|‖∞ < 1:
+// over E = |Da|²|Db|², E − |Na|²|Db|² − |Nb|²|Da|² > 0 and (E − A − B)² − 4AB > 0 for every x ≥ 0,
+// each decided as below (the second has a repeated factor whenever a or b vanishes, hence the
+// square-free part). Same failures and evidence as GainBelowOneSet; cost two such sets, the
+// second of twice the degree in x.
+StatusOr<GainBoundSetResult> SumOfGainsBelowOneSet(const TransferInG0& a, const TransferInG0& b,
+                                                   const BoundaryCondition& evidence,
+                                                   const Deadline& deadline = Deadline::Never());
+
+// The set behind both: g0 > 0 where p(x; g0) > 0 for every x ≥ 0 and p's coefficient of x^m (its
+// formal degree) is > 0. InvalidArgument when p's degree in x is above m.
+StatusOr<GainBoundSetResult> PositiveOnHalfLineSet(const BivariatePolynomial& p, int m, const BoundaryCondition& evidence,
+                                                   const Deadline& deadline = Deadline::Never());
+
 }  // namespace dob
