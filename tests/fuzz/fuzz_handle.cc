@@ -1,8 +1,9 @@
 // libFuzzer harness: the whole request path, decode → analysis → encode, of POST /v1/g-lower
-// (HandleGLower) and POST /v1/family (HandleFamily) under a ServiceConfig with SMALL limits
+// (HandleGLower), POST /v1/family (HandleFamily) and POST /v1/window (HandleWindow) under a
+// ServiceConfig with SMALL limits
 // (fuzz_common.h: degree 8, 4 parameters, 200 ms deadline, 4 KiB bodies, 64-character numbers)
-// so one input runs in milliseconds. Every input goes to both handlers (a body meant for one is
-// refused by the other's decoder at once, by an unknown field).
+// so one input runs in milliseconds. Every input goes to every handler (a body meant for one is
+// refused by the others' decoders at once, by an unknown field; a g-lower body is a window body).
 //
 // Invariants of each reply: status ∈ {200, 400, 413, 422, 504} (500 means an Internal Status —
 // a fault of ours or a library exception we caught — and is a finding); the body is valid JSON
@@ -21,6 +22,7 @@
 #include "proto/response.h"
 #include "server/family_handler.h"
 #include "server/handlers.h"
+#include "server/window_handler.h"
 
 namespace {
 
@@ -60,5 +62,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool pretty = size % 2 == 1;  // both encoder layouts, deterministically per input
   CheckReply("/v1/g-lower", dob::HandleGLower(body, config, pretty), body);
   CheckReply("/v1/family", dob::HandleFamily(body, config, pretty), body);
+  CheckReply("/v1/window", dob::HandleWindow(body, config, pretty), body);
   return 0;
 }
