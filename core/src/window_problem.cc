@@ -47,6 +47,7 @@ Status ValidateWeight(const Weight& w, const std::string& path) {
 const char* ConstraintField(const ConstraintKind& kind) {
   return std::visit(Overloaded{[](const UnmodelledDynamics&) { return "unstructured"; },
                                [](const NominalPerformance&) { return "performance"; },
+                               [](const SensorNoise&) { return "noise"; },
                                [](const SensitivityPeak&) { return "sensitivity_peak"; }},
                     kind);
 }
@@ -54,6 +55,7 @@ const char* ConstraintField(const ConstraintKind& kind) {
 std::string ConstraintName(const ConstraintKind& kind) {
   return std::visit(Overloaded{[](const UnmodelledDynamics&) -> std::string { return "unmodelled dynamics, ‖W·T‖∞ < 1"; },
                                [](const NominalPerformance&) -> std::string { return "nominal performance, ‖W_P·S‖∞ < 1"; },
+                               [](const SensorNoise&) -> std::string { return "sensor noise's control effort, ‖W_n·U‖∞ < 1"; },
                                [](const SensitivityPeak& p) -> std::string { return "sensitivity peak, ‖S‖∞ < " + ToString(p.limit); }},
                     kind);
 }
@@ -62,6 +64,7 @@ Status ValidateWindowConstraint(const WindowConstraint& c) {
   const std::string field = ConstraintField(c.kind);
   if (const auto* u = std::get_if<UnmodelledDynamics>(&c.kind)) DOB_RETURN_IF_ERROR(ValidateWeight(u->weight, MemberPath(field, "weight")));
   if (const auto* p = std::get_if<NominalPerformance>(&c.kind)) DOB_RETURN_IF_ERROR(ValidateWeight(p->weight, MemberPath(field, "weight")));
+  if (const auto* n = std::get_if<SensorNoise>(&c.kind)) DOB_RETURN_IF_ERROR(ValidateWeight(n->weight, MemberPath(field, "weight")));
   if (const auto* s = std::get_if<SensitivityPeak>(&c.kind); s != nullptr && s->limit <= 0) {
     return InvalidArgument("the peak limit M of ‖S‖∞ < M must be positive", MemberPath(field, "limit"));
   }

@@ -10,7 +10,7 @@
 namespace dob {
 namespace {
 
-constexpr const char* kConstraintFields[] = {"unstructured", "performance", "sensitivity_peak"};
+constexpr const char* kConstraintFields[] = {"unstructured", "performance", "noise", "sensitivity_peak"};
 
 StatusOr<Weight> DecodeWeight(const JsonNode& n, const std::string& field, const DecodeLimits& limits,
                               const Deadline& deadline) {
@@ -72,6 +72,8 @@ StatusOr<WindowConstraint> DecodeConstraint(const JsonNode& n, const std::string
           return InvalidArgument("allowed: \"complex\" (‖Δ‖∞ ≤ 1, the default) or a real range [lo, hi]", pointer + "/delta");
         }
       }
+    } else if (field == "noise") {
+      DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, pointer, {"weight", "loops"}));
     } else {
       DOB_RETURN_IF_ERROR(OnlyKnownMembers(n, pointer, {"weight", "robust", "loops"}));
     }
@@ -79,6 +81,8 @@ StatusOr<WindowConstraint> DecodeConstraint(const JsonNode& n, const std::string
     DOB_ASSIGN_OR_RETURN(Weight w, DecodeWeight(*weight, field, limits, deadline));
     if (field == "unstructured") {
       c.kind = UnmodelledDynamics{std::move(w)};
+    } else if (field == "noise") {
+      c.kind = SensorNoise{std::move(w)};
     } else {
       bool robust = false;
       if (const JsonNode* r = n.Find("robust")) {

@@ -70,6 +70,7 @@ StatusOr<std::string> EncodeWindowResult(const WindowResult& r, int indent, cons
     DOB_ASSIGN_OR_RETURN(Json set, SetWithEnds(c.set, memo, deadline));
     Put(one, "stable_set", std::move(set));
     Put(one, "exact", c.exact);
+    Put(one, "note", c.note.empty() ? Json(nullptr) : Json(c.note));
     constraints.push_back(std::move(one));
   }
   Put(out, "constraints", std::move(constraints));

@@ -61,6 +61,9 @@ TransferInG0 ConstraintTransfer(const ConstraintKind& kind, const LoopTransfers&
   if (const auto* p = std::get_if<NominalPerformance>(&kind)) {
     return Weighted(p->weight.numerator, p->weight.denominator, t.sensitivity);
   }
+  if (const auto* n = std::get_if<SensorNoise>(&kind)) {
+    return Weighted(n->weight.numerator, n->weight.denominator, t.noise_to_control);
+  }
   return Scaled(t.sensitivity, 1 / std::get<SensitivityPeak>(kind).limit);
 }
 
@@ -112,6 +115,7 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
     // One constraint on one loop: its own set (internal stability at Δ = 0 and its gain bound),
     // met with the window.
     using Decide = std::function<StatusOr<GainBoundSetResult>(const BoundaryCondition&, const LoopTransfers&)>;
+    std::string improper_note;  // set by a decision that found no bound to decide
     const auto record = [&](const std::string& field, const std::string& name, Loop loop, const Decide& decide) -> Status {
       DOB_RETURN_IF_ERROR(deadline.Check("the window's constraints"));
       ConstraintSet answer;
@@ -121,7 +125,9 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
       BoundaryCondition evidence;
       evidence.loop = loop;
       evidence.constraint = name;
+      improper_note.clear();
       DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, decide(evidence, NominalLoopTransfers(problem.problem, loop)));
+      answer.note = improper_note;
       answer.set = Intersect(nominal.loop(loop).found.set, gain.set);
       answer.exact = gain.exact && nominal.loop(loop).found.exact;
       result.exact = result.exact && answer.exact;
@@ -132,8 +138,17 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
     for (const WindowConstraint& c : problem.constraints) {
       for (Loop loop : c.loops) {
         DOB_RETURN_IF_ERROR(record(ConstraintField(c.kind), ConstraintName(c.kind), loop,
-                                   [&](const BoundaryCondition& evidence, const LoopTransfers& t) {
-                                     return GainBelowOneSet(ConstraintTransfer(c.kind, t), evidence, deadline);
+                                   [&](const BoundaryCondition& evidence, const LoopTransfers& t) -> StatusOr<GainBoundSetResult> {
+                                     const TransferInG0 f = ConstraintTransfer(c.kind, t);
+                                     if (f.numerator.degree_in_y() > f.denominator.degree_in_y()) {
+                                       // The gain grows without bound in ω: no g0 meets it.
+                                       improper_note = "the weighted transfer function is improper (degree " +
+                                                       std::to_string(f.numerator.degree_in_y()) + " over " +
+                                                       std::to_string(f.denominator.degree_in_y()) +
+                                                       " in s): its gain grows without bound, for every g0";
+                                       return GainBoundSetResult{};
+                                     }
+                                     return GainBelowOneSet(f, evidence, deadline);
                                    }));
       }
     }

@@ -1,6 +1,7 @@
 // core/loop_transfer.h against closed forms: S + T = 1 in both loops (an identity of the
 // definitions), the DOb filter's denominator for the binomial and a given filter, and the outer
-// loop's T at one rational point computed from Q, Gn and C directly.
+// loop's S, T and noise-to-control U (and the inner U) at one rational point computed from Q, Gn
+// and C directly.
 #include "core/loop_transfer.h"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,12 @@ TEST(LoopTransferTest, OuterComplementarySensitivityAtAPoint) {
   const Rational expected = (q + gc) / (1 + gc);
   EXPECT_EQ(At(t.complementary_sensitivity.numerator, 3, 2) / At(t.complementary_sensitivity.denominator, 3, 2), expected);
   EXPECT_EQ(At(t.sensitivity.numerator, 3, 2) / At(t.sensitivity.denominator, 3, 2), (1 - q) / (1 + gc));
+  // Noise to control: (C + Q/Gn)/(1 + Gn·C), with Gn = 11/40 and C = 26 at s = 2.
+  const Rational q_over_gn = q / MakeRational(11, 40);
+  EXPECT_EQ(At(t.noise_to_control.numerator, 3, 2) / At(t.noise_to_control.denominator, 3, 2), (26 + q_over_gn) / (1 + gc));
+  // And the inner loop's: Q/Gn.
+  const LoopTransfers inner = NominalLoopTransfers(p, Loop::kInner);
+  EXPECT_EQ(At(inner.noise_to_control.numerator, 3, 2) / At(inner.noise_to_control.denominator, 3, 2), q_over_gn);
 }
 
 }  // namespace

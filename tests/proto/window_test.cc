@@ -21,9 +21,10 @@ TEST(DecodeWindowRequestTest, ConstraintsAndTheirDefaults) {
   StatusOr<WindowRequest> r = DecodeWindowRequest(Body(R"(, "require": ["outer"],
       "unstructured": {"weight": {"numerator": [2, 120], "denominator": [1, 600]}, "form": "multiplicative", "delta": "complex"},
       "performance": {"weight": {"numerator": [0.5, 10], "denominator": [1, 0.5]}, "robust": true, "loops": ["inner", "outer"]},
+      "noise": {"weight": {"numerator": [1], "denominator": [1, 100]}, "loops": ["inner"]},
       "sensitivity_peak": {"limit": "3/2"})"));
   ASSERT_TRUE(r.ok()) << r.status().message() << " at " << r.status().field();
-  ASSERT_EQ(r->constraints.size(), 3u);
+  ASSERT_EQ(r->constraints.size(), 4u);  // in the order unstructured, performance, noise, sensitivity_peak
   const auto* u = std::get_if<UnmodelledDynamics>(&r->constraints[0].kind);
   ASSERT_NE(u, nullptr);
   EXPECT_EQ(u->weight.numerator, Polynomial({120, 2}));  // ascending
@@ -33,7 +34,11 @@ TEST(DecodeWindowRequestTest, ConstraintsAndTheirDefaults) {
   EXPECT_EQ(p->weight.denominator, Polynomial({MakeRational(1, 2), 1}));  // 0.5 read as 1/2
   EXPECT_EQ(r->constraints[1].loops, (std::vector<Loop>{Loop::kInner, Loop::kOuter}));
   EXPECT_TRUE(p->robust);
-  const auto* m = std::get_if<SensitivityPeak>(&r->constraints[2].kind);
+  const auto* n = std::get_if<SensorNoise>(&r->constraints[2].kind);
+  ASSERT_NE(n, nullptr);
+  EXPECT_EQ(n->weight.denominator, Polynomial({100, 1}));
+  EXPECT_EQ(r->constraints[2].loops, std::vector<Loop>{Loop::kInner});
+  const auto* m = std::get_if<SensitivityPeak>(&r->constraints[3].kind);
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->limit, MakeRational(3, 2));
   EXPECT_TRUE(DecodeWindowRequest(Body("")).ok());  // no constraint: the box's set alone
@@ -58,6 +63,8 @@ TEST(DecodeWindowRequestTest, RefusalsNameTheField) {
       {R"(, "performance": {"weight": {"numerator": [1], "denominator": [1, 1]}, "robust": 1})", StatusCode::kInvalidArgument,
        "/performance/robust"},
       {R"(, "sensitivity_peak": {"limit": 2, "extra": 1})", StatusCode::kInvalidArgument, "/sensitivity_peak/extra"},
+      {R"(, "noise": {"weight": {"numerator": [1], "denominator": [1, 1]}, "robust": true})", StatusCode::kInvalidArgument,
+       "/noise/robust"},
       {R"(, "at_g0": [10])", StatusCode::kInvalidArgument, "/at_g0"},
       {R"(, "plots": true)", StatusCode::kInvalidArgument, "/plots"},
       {R"(, "unknown": 1)", StatusCode::kInvalidArgument, "/unknown"},

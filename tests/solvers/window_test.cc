@@ -5,6 +5,7 @@
 #include "solvers/window.h"
 
 #include <cmath>
+#include <complex>
 
 #include <gtest/gtest.h>
 
@@ -121,6 +122,34 @@ TEST(AnalyzeWindowTest, RobustPerformanceOnRequest) {
   const Status refused = AnalyzeWindow(missing, {}).status();
   EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(refused.field(), "performance.robust");
+}
+
+// Sensor noise with W_n = 1/10, first-order DOb. Inner loop: U = Q/Gn = g0(s² + 8s + 20)/((s + g0)(s + 9))
+// tends to g0 as ω → ∞, so g0 < 10 is needed; below it the grid here finds sup |U| < 10. Outer
+// loop: the PID's derivative makes U = (C + Q/Gn)/(1 + Gn·C) improper, so no g0 bounds the effort.
+TEST(AnalyzeWindowTest, SensorNoise) {
+  WindowProblem w{testing::PaperProblem(),
+                  {{SensorNoise{{Polynomial::Constant(MakeRational(1, 10)), Polynomial::Constant(1)}},
+                    {Loop::kInner, Loop::kOuter}}}};
+  StatusOr<WindowResult> r = AnalyzeWindow(w, {});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->constraints.size(), 2u);
+  const StableSetInG0& inner = r->constraints[0].set;
+  ASSERT_EQ(inner.intervals.size(), 1u);
+  ASSERT_TRUE(inner.intervals[0].to.has_value());
+  EXPECT_EQ(inner.intervals[0].to->value.ToDouble(), 10.0);
+  EXPECT_EQ(inner.intervals[0].to->conditions.at(0).kind, BoundaryCondition::Kind::kGainAtInfinity);
+  for (double g0 : {1.0, 5.0, 9.9}) {
+    double peak = 0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double omega = std::pow(10.0, -3.0 + 9.0 * i / 20000.0);
+      const std::complex<double> s(0, omega);
+      peak = std::max(peak, std::abs(g0 * (s * s + 8.0 * s + 20.0) / ((s + g0) * (s + 9.0))));
+    }
+    EXPECT_LT(peak, 10) << g0;
+  }
+  EXPECT_TRUE(r->constraints[1].set.empty());
+  EXPECT_NE(r->constraints[1].note.find("improper"), std::string::npos) << r->constraints[1].note;
 }
 
 TEST(AnalyzeWindowTest, RefusesMeaninglessConstraints) {

@@ -10,7 +10,7 @@
 // With G = Gn(1 + ΔW) and Q = g0^n/Qd (core/model.h DobFilter), the loop that Δ sees has
 //   inner loop:  S = 1 − Q,                T = Q;
 //   outer loop:  S = (1 − Q)/(1 + Gn·C),   T = (Q + Gn·C)/(1 + Gn·C),
-// derived in docs/window.md §1. C is taken in lowest terms, as core/loop.h takes it.
+// derived in docs/window.md §1, with the noise-to-control transfer U. C is taken in lowest terms, as core/loop.h takes it.
 #pragma once
 
 #include "core/model.h"
@@ -25,6 +25,10 @@ struct TransferInG0 {
 struct LoopTransfers {
   TransferInG0 sensitivity;               // S
   TransferInG0 complementary_sensitivity;  // T
+  // U: from sensor noise (added to the measured y) to the control u. Inner loop Q/Gn; outer
+  // loop (C + Q/Gn)/(1 + Gn·C) (docs/window.md §1). Improper when the DOb order is below the
+  // nominal model's relative degree, or with C's derivative term in the outer loop.
+  TransferInG0 noise_to_control;
 };
 
 // The DOb filter's denominator Qd(s; g0) = Σ a_k g0^(n−k) s^k (a from DobFilter::NormalisedDenominator).

@@ -32,12 +32,18 @@ struct NominalPerformance {
   bool robust = false;
 };
 
+// The control effort that sensor noise causes: ‖W_n·U‖∞ < 1, U the loop's noise-to-control
+// transfer (core/loop_transfer.h).
+struct SensorNoise {
+  Weight weight;
+};
+
 // A peak limit ‖S‖∞ < M (e.g. M = 2, 6 dB).
 struct SensitivityPeak {
   Rational limit;  // M > 0
 };
 
-using ConstraintKind = std::variant<UnmodelledDynamics, NominalPerformance, SensitivityPeak>;
+using ConstraintKind = std::variant<UnmodelledDynamics, NominalPerformance, SensorNoise, SensitivityPeak>;
 
 struct WindowConstraint {
   ConstraintKind kind;
@@ -45,7 +51,7 @@ struct WindowConstraint {
 };
 
 // The constraint's field name on the wire and its domain path: "unstructured", "performance",
-// "sensitivity_peak".
+// "noise", "sensitivity_peak".
 const char* ConstraintField(const ConstraintKind& kind);
 // Its bound in words, e.g. "unmodelled dynamics, ‖W·T‖∞ < 1".
 std::string ConstraintName(const ConstraintKind& kind);

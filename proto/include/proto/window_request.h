@@ -3,6 +3,7 @@
 //   "unstructured":     {"weight": {"numerator", "denominator"}, "form": "multiplicative",
 //                        "delta": "complex", "loops": [...]}
 //   "performance":      {"weight": {...}, "robust": false, "loops": [...]}
+//   "noise":            {"weight": {...}, "loops": [...]}
 //   "sensitivity_peak": {"limit": M, "loops": [...]}
 // Weights are exact coefficient lists in descending powers of s. "loops" defaults to the body's
 // "require". A window reports sets, not single bandwidths: "at_g0", "margins", "cross_check" and

@@ -25,11 +25,12 @@ struct WindowProblem {
 
 // One constraint on one loop.
 struct ConstraintSet {
-  std::string field;  // "unstructured", "performance", "sensitivity_peak"
+  std::string field;  // "unstructured", "performance", "robust_performance", "noise", "sensitivity_peak"
   std::string name;   // ConstraintName
   Loop loop = Loop::kInner;
   StableSetInG0 set;  // its own set: internal stability at Δ = 0 and the gain bound
   bool exact = true;
+  std::string note;   // why the set is empty for every g0 when that is structural (an improper F)
 };
 
 struct WindowResult {
