@@ -22,8 +22,10 @@ add_test(NAME server_family_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/family_cli_test.sh $<TARGET_FILE:dob-analyze> ${PROJECT_SOURCE_DIR})
 set_tests_properties(server_family_cli_test PROPERTIES TIMEOUT 120)
 
-# POST /v1/window: the handler without sockets, dob-analyze --window (tests/server/cli_test.sh).
-dob_add_test(server_window_test SOURCES window_handler_test.cc LIBS dob::server nlohmann_json::nlohmann_json)
+# POST /v1/window: the handler without sockets, the route over 127.0.0.1, dob-analyze --window
+# (tests/server/family_cli_test.sh).
+dob_add_test(server_window_test SOURCES window_handler_test.cc window_http_test.cc
+             LIBS dob::server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 
 # GET / and GET /openapi.json: the handlers, and the OpenAPI document checked against the routes,
 # the decoders' accepted fields and real answers (tests/server/static_handler_test.cc).
