@@ -80,7 +80,7 @@ Json ConditionJson(const BoundaryCondition& c) {
   Put(out, "loop", c.loop ? Json(LoopName(*c.loop)) : Json(nullptr));  // Analyze sets it on every condition
   Put(out, "source", ConditionSourceName(c.source));
   if (c.source == Source::kKharitonov) out["kharitonov_polynomial"] = KharitonovLabelName(c.polynomial);
-  if (c.source == Source::kGainBound) Put(out, "constraint", c.constraint);
+  if (c.source == Source::kGainBound) Put(out, "constraint", c.constraint ? Json(*c.constraint) : Json(nullptr));
   if (c.source == Source::kVertex || c.source == Source::kEdge) {
     Json fixed = Json::object();
     for (const auto& [name, value] : c.fixed) fixed[name] = ToString(value);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <utility>
 
 #include "core/loop_transfer.h"
@@ -124,7 +125,7 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
       answer.loop = loop;
       BoundaryCondition evidence;
       evidence.loop = loop;
-      evidence.constraint = name;
+      evidence.constraint = std::make_shared<const std::string>(name);
       improper_note.clear();
       DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, decide(evidence, NominalLoopTransfers(problem.problem, loop)));
       answer.note = improper_note;

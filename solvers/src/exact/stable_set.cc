@@ -17,7 +17,7 @@ std::string BoundaryCondition::Describe() const {
   switch (source) {
     case Source::kKharitonov: where += std::string("Kharitonov polynomial ") + KharitonovLabelName(polynomial) + ": "; break;
     case Source::kVertex: where += "vertex (" + corner() + "): "; break;
-    case Source::kGainBound: where += constraint + ": "; break;
+    case Source::kGainBound: where += (constraint ? *constraint : std::string("a gain bound")) + ": "; break;
     case Source::kEdge:
       where += "edge with " + varying + " varying (" + corner() + ")";
       if (whole_edge) {

@@ -39,7 +39,7 @@ const Polynomial kWsDenominator = Descending({1, 600});
 
 BoundaryCondition Evidence(const char* name) {
   BoundaryCondition c;
-  c.constraint = name;
+  c.constraint = std::make_shared<const std::string>(name);
   return c;
 }
 

@@ -5,6 +5,7 @@
 // down to g0 → 0⁺. Each finite endpoint carries the conditions that vanish there (evidence).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +53,9 @@ struct BoundaryCondition {
   // root pair on the imaginary axis there (numeric, from the member's roots; for information).
   // kGainPeak: the frequency where the gain touches 1 (numeric, for information).
   std::optional<double> omega;
-  std::string constraint;  // source kGainBound: the bound, e.g. "‖W·T‖∞ < 1"
+  // Source kGainBound: the bound, e.g. "‖W·T‖∞ < 1", shared by its set's conditions (a null
+  // pointer costs the many Hurwitz conditions nothing when they are copied).
+  std::shared_ptr<const std::string> constraint;
   std::string Describe() const;  // e.g. "outer loop, Kharitonov polynomial -+: Hurwitz determinant Δ3 = 0"
 };
 
