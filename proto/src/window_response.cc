@@ -35,9 +35,11 @@ StatusOr<std::string> EncodeWindowResult(const WindowResult& r, int indent, cons
   Json out = Json::object();
   DOB_ASSIGN_OR_RETURN(Json window, SetWithEnds(r.window, memo, deadline));
   Put(out, "window", std::move(window));
-  if (r.recommended) {
-    DOB_ASSIGN_OR_RETURN(Json recommended, detail::ExactSetJson(StableSetInG0{{*r.recommended}}, memo, deadline));
-    Json chosen = std::move(recommended[0]);
+  if (r.Recommended() != nullptr) {
+    // The window's last interval, already encoded above (its ends' exact forms from the memo).
+    Json chosen = out["window"].back();
+    chosen.erase("from_conditions");
+    chosen.erase("to_conditions");
     Put(chosen, "rule", kRule);
     Put(out, "recommended", std::move(chosen));
   } else {

@@ -21,12 +21,15 @@ std::string Number(const AlgebraicNumber& x) {
   return buffer;
 }
 
+// The interval reaches down to g0 → 0⁺.
+bool FromZero(const G0Interval& iv) { return iv.from.value.is_rational() && sgn(iv.from.value.lower()) == 0; }
+
 // A set in words: "g0 > a", "g0 < b", "a < g0 < b", "every g0", "no g0", or a union of those.
 std::string SetInWords(const StableSetInG0& set) {
   if (set.empty()) return "no g0";
   std::string out;
   for (const G0Interval& iv : set.intervals) {
-    const bool from_zero = sgn(iv.from.value.lower()) == 0 && iv.from.value.is_rational();
+    const bool from_zero = FromZero(iv);
     std::string piece = from_zero && !iv.to   ? "every g0"
                         : from_zero           ? "g0 < " + Number(iv.to->value)
                         : !iv.to              ? "g0 > " + Number(iv.from.value)
@@ -37,8 +40,7 @@ std::string SetInWords(const StableSetInG0& set) {
 }
 
 bool Everything(const StableSetInG0& set) {
-  return set.intervals.size() == 1 && !set.intervals[0].to && set.intervals[0].from.value.is_rational() &&
-         sgn(set.intervals[0].from.value.lower()) == 0;
+  return set.intervals.size() == 1 && !set.intervals[0].to && FromZero(set.intervals[0]);
 }
 
 // The nominal model as the plant: the loop Δ = 0 closes, for internal stability.
@@ -70,10 +72,12 @@ TransferInG0 ConstraintTransfer(const ConstraintKind& kind, const LoopTransfers&
 
 }  // namespace
 
+const G0Interval* WindowResult::Recommended() const { return window.empty() ? nullptr : &window.intervals.back(); }
+
 std::string WindowResult::Summary() const {
   const std::string own = "; each constraint holds for its own uncertainty (the box at Δ = 0, Δ at the nominal plant), "
                           "not jointly";
-  if (recommended) {
+  if (const G0Interval* recommended = Recommended()) {
     const G0Interval& r = *recommended;
     const std::string subset = exact ? "" : " (a subset of the window: a part was decided conservatively)";
     const std::string range = r.to ? "use g0 in (" + Number(r.from.value) + ", " + Number(r.to->value) + ") rad/s"
@@ -107,16 +111,18 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
   DOB_ASSIGN_OR_RETURN(result.box, Analyze(problem.problem, options));
   const Deadline& deadline = options.deadline;
   result.window = result.box.set;
-  result.exact = result.box.exact() && !result.box.conservative();
+  result.exact = result.box.standing() == SetStanding::kExact;
   if (!problem.constraints.empty()) {
     AnalysisOptions nominal_options;
     nominal_options.limits = options.limits;
     nominal_options.deadline = deadline;
     DOB_ASSIGN_OR_RETURN(const AnalysisResult nominal, Analyze(AtNominal(problem.problem), nominal_options));
+    // S, T and U of each loop, built once.
+    const LoopTransfers inner = NominalLoopTransfers(problem.problem, Loop::kInner);
+    const LoopTransfers outer = NominalLoopTransfers(problem.problem, Loop::kOuter);
     // One constraint on one loop: its own set (internal stability at Δ = 0 and its gain bound),
     // met with the window.
     using Decide = std::function<StatusOr<GainBoundSetResult>(const BoundaryCondition&, const LoopTransfers&)>;
-    std::string improper_note;  // set by a decision that found no bound to decide
     const auto record = [&](const std::string& field, const std::string& name, Loop loop, const Decide& decide) -> Status {
       DOB_RETURN_IF_ERROR(deadline.Check("the window's constraints"));
       ConstraintSet answer;
@@ -126,9 +132,8 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
       BoundaryCondition evidence;
       evidence.loop = loop;
       evidence.constraint = std::make_shared<const std::string>(name);
-      improper_note.clear();
-      DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, decide(evidence, NominalLoopTransfers(problem.problem, loop)));
-      answer.note = improper_note;
+      DOB_ASSIGN_OR_RETURN(GainBoundSetResult gain, decide(evidence, loop == Loop::kInner ? inner : outer));
+      answer.note = std::move(gain.note);
       answer.set = Intersect(nominal.loop(loop).found.set, gain.set);
       answer.exact = gain.exact && nominal.loop(loop).found.exact;
       result.exact = result.exact && answer.exact;
@@ -139,17 +144,8 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
     for (const WindowConstraint& c : problem.constraints) {
       for (Loop loop : c.loops) {
         DOB_RETURN_IF_ERROR(record(ConstraintField(c.kind), ConstraintName(c.kind), loop,
-                                   [&](const BoundaryCondition& evidence, const LoopTransfers& t) -> StatusOr<GainBoundSetResult> {
-                                     const TransferInG0 f = ConstraintTransfer(c.kind, t);
-                                     if (f.numerator.degree_in_y() > f.denominator.degree_in_y()) {
-                                       // The gain grows without bound in ω: no g0 meets it.
-                                       improper_note = "the weighted transfer function is improper (degree " +
-                                                       std::to_string(f.numerator.degree_in_y()) + " over " +
-                                                       std::to_string(f.denominator.degree_in_y()) +
-                                                       " in s): its gain grows without bound, for every g0";
-                                       return GainBoundSetResult{};
-                                     }
-                                     return GainBelowOneSet(f, evidence, deadline);
+                                   [&](const BoundaryCondition& evidence, const LoopTransfers& t) {
+                                     return GainBelowOneSet(ConstraintTransfer(c.kind, t), evidence, deadline);
                                    }));
       }
     }
@@ -180,7 +176,6 @@ StatusOr<WindowResult> AnalyzeWindow(const WindowProblem& problem, const Analysi
       }
     }
   }
-  if (!result.window.empty()) result.recommended = result.window.intervals.back();
   result.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

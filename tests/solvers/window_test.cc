@@ -41,8 +41,8 @@ TEST(AnalyzeWindowTest, BoxAndUnmodelledDynamics) {
   ASSERT_TRUE(only.to.has_value());
   const double upper = std::sqrt((393600 + std::sqrt(393600.0 * 393600.0 - 4 * 1.44e10)) / 2);
   EXPECT_NEAR(only.to->value.ToDouble(), upper, 1e-9 * upper);
-  ASSERT_TRUE(r->recommended.has_value());
-  EXPECT_NEAR(r->recommended->to->value.ToDouble(), upper, 1e-9 * upper);
+  ASSERT_NE(r->Recommended(), nullptr);
+  EXPECT_NEAR(r->Recommended()->to->value.ToDouble(), upper, 1e-9 * upper);
   ASSERT_EQ(r->constraints.size(), 1u);
   EXPECT_EQ(r->constraints[0].field, "unstructured");
   EXPECT_EQ(r->constraints[0].loop, Loop::kInner);
@@ -69,7 +69,7 @@ TEST(AnalyzeWindowTest, EmptyWindowNamesTheConflict) {
   ASSERT_TRUE(unmodelled.intervals[0].to.has_value());
   EXPECT_LT(unmodelled.intervals[0].to->value.ToDouble(), performance.intervals[0].from.value.ToDouble());
   EXPECT_TRUE(r->window.empty());
-  EXPECT_FALSE(r->recommended.has_value());
+  EXPECT_EQ(r->Recommended(), nullptr);
   const std::string summary = r->Summary();
   EXPECT_EQ(summary.rfind("no g0 meets every constraint: robust stability against the box needs g0 < 0.0166263 or g0 > "
                           "24.0173; nominal performance, ‖W_P·S‖∞ < 1 (inner loop) needs g0 > ",

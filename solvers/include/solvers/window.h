@@ -39,10 +39,11 @@ struct WindowResult {
   StableSetInG0 window;                   // the box's set met with every constraint's set
   bool exact = true;                      // every part exact (a subset of the true window otherwise)
   bool joint = false;                     // constraints hold for their own descriptions only
-  // The window's last interval: the one with the largest finite upper end, or the unbounded one
-  // when no constraint bounds g0 from above. nullopt for an empty window.
-  std::optional<G0Interval> recommended;
   double elapsed_ms = 0;
+
+  // The window's last interval: the one with the largest finite upper end, or the unbounded one
+  // when no constraint bounds g0 from above. nullptr for an empty window. Points into `window`.
+  const G0Interval* Recommended() const;
 
   // One line: "use g0 in (a, b) rad/s", or "no g0 meets every constraint: …" naming the
   // constraints that conflict.

@@ -1,6 +1,8 @@
 #include "solvers/exact/gain_bound_set.h"
 
 #include <cmath>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -11,6 +13,21 @@
 namespace dob {
 
 using Kind = BoundaryCondition::Kind;
+
+namespace {
+
+// An improper F: its gain grows without bound in ω, so no g0 meets the bound. An answer (the
+// empty set, with why), not a failure: a PID's derivative term makes the outer noise-to-control
+// transfer improper.
+std::optional<GainBoundSetResult> Unbounded(const TransferInG0& f) {
+  if (f.numerator.degree_in_y() <= f.denominator.degree_in_y()) return std::nullopt;
+  GainBoundSetResult none;
+  none.note = "the transfer function is improper (degree " + std::to_string(f.numerator.degree_in_y()) + " over " +
+              std::to_string(f.denominator.degree_in_y()) + " in s): its gain grows without bound, for every g0";
+  return none;
+}
+
+}  // namespace
 
 BivariatePolynomial SquaredMagnitudeOnAxis(const BivariatePolynomial& p) {
   // p(jω) = E(−x) + jω·O(−x) with x = ω²: Re = Σ (−1)^i c_2i x^i, Im/ω = Σ (−1)^i c_2i+1 x^i.
@@ -28,10 +45,7 @@ BivariatePolynomial SquaredMagnitudeOnAxis(const BivariatePolynomial& p) {
 StatusOr<GainBoundSetResult> GainBelowOneSet(const TransferInG0& f, const BoundaryCondition& evidence,
                                              const Deadline& deadline) {
   if (f.denominator.is_zero()) return InvalidArgument("the transfer function's denominator is zero");
-  if (f.numerator.degree_in_y() > f.denominator.degree_in_y()) {
-    return InvalidArgument("the transfer function is improper (numerator degree above denominator degree): "
-                           "its gain has no finite bound");
-  }
+  if (std::optional<GainBoundSetResult> unbounded = Unbounded(f)) return *unbounded;
   const BivariatePolynomial d2 = SquaredMagnitudeOnAxis(f.denominator);
   return PositiveOnHalfLineSet(d2 - SquaredMagnitudeOnAxis(f.numerator), d2.degree_in_y(), evidence, deadline);
 }
@@ -40,9 +54,7 @@ StatusOr<GainBoundSetResult> SumOfGainsBelowOneSet(const TransferInG0& a, const 
                                                    const BoundaryCondition& evidence, const Deadline& deadline) {
   for (const TransferInG0* f : {&a, &b}) {
     if (f->denominator.is_zero()) return InvalidArgument("a transfer function's denominator is zero");
-    if (f->numerator.degree_in_y() > f->denominator.degree_in_y()) {
-      return InvalidArgument("a transfer function is improper: its gain has no finite bound");
-    }
+    if (std::optional<GainBoundSetResult> unbounded = Unbounded(*f)) return *unbounded;
   }
   // Over the common denominator E = |Da|²|Db|²: |a|² = A/E and |b|² = B/E, so |a| + |b| < 1 iff
   // E − A − B > 0 and (E − A − B)² − 4AB > 0 (docs/window.md §2).

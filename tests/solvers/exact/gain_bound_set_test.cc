@@ -214,7 +214,8 @@ TEST(SumOfGainsBelowOneSetTest, RobustPerformanceAgreesWithADenseGrid) {
 }
 
 // Closed forms: |F| ≡ 1 (never below 1), |F| ≡ 1/2 (always), a proper F whose gain is 1 at
-// ω → ∞ for every g0 (s/(s + g0)), and an improper F (refused).
+// ω → ∞ for every g0 (s/(s + g0)), an improper F (no g0, with a note) and a zero denominator
+// (refused).
 TEST(GainBelowOneSetTest, TrivialTransferFunctions) {
   const auto constant = [](const Rational& c) { return BivariatePolynomial::InY(Polynomial::Constant(c)); };
   StatusOr<GainBoundSetResult> one = GainBelowOneSet({constant(1), constant(1)}, Evidence("F"));
@@ -230,8 +231,12 @@ TEST(GainBelowOneSetTest, TrivialTransferFunctions) {
   StatusOr<GainBoundSetResult> high_pass = GainBelowOneSet({s, s_plus_g0}, Evidence("F"));
   ASSERT_TRUE(high_pass.ok());
   EXPECT_TRUE(high_pass->set.empty());
+  // An improper F has no finite bound: an answer (no g0, and why), not a failure.
   StatusOr<GainBoundSetResult> improper = GainBelowOneSet({s_plus_g0, constant(1)}, Evidence("F"));
-  EXPECT_EQ(improper.status().code(), StatusCode::kInvalidArgument);
+  ASSERT_TRUE(improper.ok()) << improper.status().message();
+  EXPECT_TRUE(improper->set.empty());
+  EXPECT_NE(improper->note.find("improper"), std::string::npos) << improper->note;
+  EXPECT_EQ(GainBelowOneSet({s, BivariatePolynomial()}, Evidence("F")).status().code(), StatusCode::kInvalidArgument);
 }
 
 // |p(jω)|² for p = s² + g0·s + 1: (1 − ω²)² + g0²ω², i.e. x² + (g0² − 2)x + 1 (by hand).

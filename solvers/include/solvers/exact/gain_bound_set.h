@@ -35,12 +35,13 @@ struct GainBoundSetResult {
   StableSetInG0 set;        // g0 > 0 with sup_ω |F(jω; g0)| < 1 (internal stability not included)
   bool exact = true;        // false if a degenerate point was decided conservatively (outside)
   int critical_points = 0;  // candidate g0 examined
+  std::string note;         // why the set is empty for every g0 when that is structural (an improper F)
 };
 
-// `f` (core/loop_transfer.h) must be proper: deg_s numerator ≤ deg_s denominator.
-// `evidence` is copied into every end's conditions (its source set to kGainBound, with the
+// An improper `f` (deg_s numerator > deg_s denominator) has no finite bound: the empty set, with
+// `note` saying so. `evidence` is copied into every end's conditions (its source set to kGainBound, with the
 // kind and, at a peak, the frequency filled in): the caller sets `constraint` and `loop`.
-// InvalidArgument for an improper F or a zero denominator; DeadlineExceeded within one step
+// InvalidArgument for a zero denominator; DeadlineExceeded within one step
 // (an elimination, a root isolation, a gap or point test) of the deadline's passing. Cost: one
 // discriminant and first subresultant in x (Sylvester determinants, bivariate.h), one root
 // isolation of the candidates, one root isolation in x per gap.
