@@ -166,6 +166,10 @@ StatusOr<GLowerRequest> DecodeGLowerRequest(const JsonNode& root, const DecodeLi
   DOB_RETURN_IF_ERROR(deadline.Check(kStage));
   DOB_RETURN_IF_ERROR(RequireKind(root, JsonNode::Kind::kObject, "", "a JSON object"));
   DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"plant", "nominal", "controller", "dob", "method", "require", "at_g0", "margins", "cross_check", "plots"}));
+  return DecodeGLowerMembers(root, limits, deadline);
+}
+
+StatusOr<GLowerRequest> DecodeGLowerMembers(const JsonNode& root, const DecodeLimits& limits, const Deadline& deadline) {
   GLowerRequest r;
   DOB_ASSIGN_OR_RETURN(const JsonNode* plant, RequiredMember(root, "", "plant"));
   DOB_ASSIGN_OR_RETURN(r.problem.plant, DecodePlant(*plant, limits, deadline));

@@ -1,6 +1,5 @@
 #include "proto/window_request.h"
 
-#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -101,6 +100,7 @@ StatusOr<WindowConstraint> DecodeConstraint(const JsonNode& n, const std::string
 }  // namespace
 
 StatusOr<WindowRequest> DecodeWindowRequest(const JsonNode& root, const DecodeLimits& limits, const Deadline& deadline) {
+  DOB_RETURN_IF_ERROR(deadline.Check("the decoding of the request"));
   DOB_RETURN_IF_ERROR(RequireKind(root, JsonNode::Kind::kObject, "", "a JSON object"));
   for (const char* unreported : {"at_g0", "margins", "cross_check", "plots"}) {
     if (root.Find(unreported) != nullptr) {
@@ -109,16 +109,10 @@ StatusOr<WindowRequest> DecodeWindowRequest(const JsonNode& root, const DecodeLi
                              std::string("/") + unreported);
     }
   }
-  // The g-lower part: the body without the constraints.
-  JsonNode base = root;
-  base.members.erase(std::remove_if(base.members.begin(), base.members.end(),
-                                    [](const auto& m) {
-                                      return std::any_of(std::begin(kConstraintFields), std::end(kConstraintFields),
-                                                         [&](const char* f) { return m.first == f; });
-                                    }),
-                     base.members.end());
+  DOB_RETURN_IF_ERROR(OnlyKnownMembers(root, "", {"plant", "nominal", "controller", "dob", "method", "require",
+                                                 "unstructured", "performance", "noise", "sensitivity_peak"}));
   WindowRequest r;
-  DOB_ASSIGN_OR_RETURN(r.base, DecodeGLowerRequest(base, limits, deadline));
+  DOB_ASSIGN_OR_RETURN(r.base, DecodeGLowerMembers(root, limits, deadline));
   for (const char* field : kConstraintFields) {
     if (const JsonNode* n = root.Find(field)) {
       DOB_ASSIGN_OR_RETURN(WindowConstraint c, DecodeConstraint(*n, field, r.base.problem.require, limits, deadline));

@@ -77,6 +77,15 @@ TEST(DecodeWindowRequestTest, RefusalsNameTheField) {
   }
 }
 
+// An unknown field is refused with the window's own allowed fields, the constraints among them.
+TEST(DecodeWindowRequestTest, UnknownFieldNamesTheWindowsFields) {
+  StatusOr<WindowRequest> r = DecodeWindowRequest(Body(R"(, "perfomance": {})"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().field(), "/perfomance");
+  EXPECT_NE(r.status().message().find("\"performance\", \"noise\", \"sensitivity_peak\""), std::string::npos)
+      << r.status().message();
+}
+
 // The answer's members, for the box with W_S on the inner loop (its bound: docs/window.md §2).
 TEST(EncodeWindowResultTest, Members) {
   StatusOr<WindowRequest> r = DecodeWindowRequest(

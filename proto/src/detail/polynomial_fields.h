@@ -1,5 +1,6 @@
-// Private to proto/: coefficient lists as the wire writes them (descending powers of s, each a
-// number, a numeric string or a [min, max] interval), shared by the g-lower and window decoders.
+// Private to proto/: what the g-lower and window decoders share — coefficient lists as the wire
+// writes them (descending powers of s, each a number, a numeric string or a [min, max] interval)
+// and the g-lower members of a body.
 #pragma once
 
 #include <string_view>
@@ -22,5 +23,10 @@ StatusOr<UncertainPolynomial> DecodeUncertainPolynomial(const JsonNode& n, std::
 StatusOr<Polynomial> DecodeExactPolynomial(const JsonNode& n, std::string_view path, const DecodeLimits& limits,
                                            const char* why_exact, const Deadline& deadline,
                                            const char* zero_message = "the polynomial is zero");
+
+// The g-lower members of an object (plant, nominal, controller, dob, method, require, at_g0,
+// margins, cross_check, plots), without the unknown-member check: the caller states which members
+// its body allows (DecodeGLowerRequest the g-lower ones, the window decoder its own too).
+StatusOr<GLowerRequest> DecodeGLowerMembers(const JsonNode& root, const DecodeLimits& limits, const Deadline& deadline);
 
 }  // namespace dob
